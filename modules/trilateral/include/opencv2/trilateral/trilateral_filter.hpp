@@ -1,0 +1,200 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_TRILATERAL_TRILATERAL_FILTER_HPP
+#define OPENCV_TRILATERAL_TRILATERAL_FILTER_HPP
+
+#include "opencv2/core.hpp"
+
+namespace cv {
+namespace trilateral {
+
+//! @addtogroup trilateral_filter
+//! @{
+
+/** @brief How the parameters that the user does not set are derived from the signal.
+
+Both modes start from the rules of @cite Choudhury2003 §3.3: \f$\sigma_c = \sigma_{c\theta}\f$,
+\f$\sigma_{s\theta} = \beta\,(\max G_{avg} - \min G_{avg})\f$ (Eq. 11), \f$R = \sigma_s = \sigma_{s\theta}\f$.
+*/
+enum TrilateralTuning
+{
+    /** The rules of §3.3 exactly as written. Under noise of the order of \f$\sigma_{s\theta}\f$
+    these rules shrink the adaptive region to a single sample and the filter stops smoothing. */
+    TRILATERAL_TUNING_PAPER = 0,
+    /** §3.3 with a noise floor (this module's extension, the default). A robust estimate
+    \f$\hat\sigma_n\f$ of the input noise (median absolute second difference) gives lower bounds
+    for \f$\sigma_{s\theta}\f$, \f$R\f$ and \f$\sigma_s\f$; where the noise is small against the
+    signal's gradient variation the bounds are inactive and the result equals
+    TRILATERAL_TUNING_PAPER. See TrilateralParams for the formulas. */
+    TRILATERAL_TUNING_NOISE_AWARE = 1
+};
+
+/** @brief The full parameter set of the trilateral filter, as derived for one signal.
+
+After a call, TrilateralFilter::getUsedParams returns the values that were actually used; the
+same structure is what cv::trilateral::stages::deriveParams computes.
+
+Noise floors of TRILATERAL_TUNING_NOISE_AWARE, with \f$D\f$ the number of spatial axes and
+\f$\hat\sigma_n\f$ the estimated noise (noiseSigma):
+- \f$\sigma_{s\theta} \ge 2\sqrt{D}\,\hat\sigma_n\f$ (gradient-stage range, the typical norm of the
+  difference of two noisy forward-difference gradients);
+- \f$\sigma_s \ge 2\sqrt{2}\,\hat\sigma_n\f$ (detail-stage range, twice the typical detail noise);
+- \f$R \ge \f$ the floor on \f$\sigma_{s\theta}\f$ times regionNoiseGain (see TrilateralParams::regionThreshold).
+*/
+struct CV_EXPORTS_W_SIMPLE TrilateralParams
+{
+    CV_WRAP TrilateralParams();
+
+    //! \f$\sigma_c = \sigma_{c\theta}\f$: standard deviation of both domain Gaussians, in samples.
+    CV_PROP_RW double sigmaSpace;
+    //! \f$\sigma_{s\theta}\f$: standard deviation of the range Gaussian of the gradient smoothing (Eqs. 4-5).
+    CV_PROP_RW double sigmaGradient;
+    //! \f$R\f$: a region may only contain samples whose smoothed gradient differs from the centre's by at most R in every component (Eq. 10).
+    CV_PROP_RW double regionThreshold;
+    //! \f$\sigma_s\f$: standard deviation of the range Gaussian of the detail filter (Eqs. 8-9).
+    CV_PROP_RW double sigmaRange;
+    //! Truncation radius of the domain Gaussians, \f$\lceil 3\sigma_c \rceil\f$, in samples.
+    CV_PROP_RW int windowRadius;
+    //! Highest min-max stack level searched; level k covers a square of half-width \f$\min(2^k-1, \f$ windowRadius\f$)\f$.
+    CV_PROP_RW int maxRegionLevel;
+    //! \f$\max G_{avg} - \min G_{avg}\f$ of Eq. 11 (gradient magnitudes averaged over a ball of radius \f$\sigma_{c\theta}\f$).
+    CV_PROP_RW double gradientSpread;
+    //! Robust estimate of the input noise standard deviation; 0 in TRILATERAL_TUNING_PAPER mode.
+    CV_PROP_RW double noiseSigma;
+};
+
+/** @brief Applies the trilateral filter of @cite Choudhury2003 to a 1-D, 2-D or N-D signal.
+
+The filter smooths towards a piecewise-linear signal with sharp boundaries in three stages:
+-# the forward-difference gradient is smoothed by a bilateral filter (Eqs. 4-5), giving
+   \f$G_\theta\f$;
+-# a min-max stack of \f$G_\theta\f$ gives, per sample, the largest square (cube) neighbourhood
+   in which every component of \f$G_\theta\f$ stays within \f$\pm R\f$ of its centre value
+   (§3.2, Eq. 10, the paper's inscribed-square approximation);
+-# the detail relative to the plane tilted by \f$G_\theta\f$,
+   \f$I_\Delta(x,\zeta) = I(x+\zeta) - I(x) - G_\theta(x)\cdot\zeta\f$, is averaged with a domain
+   Gaussian, a range Gaussian and the region of stage 2, and added to \f$I(x)\f$ (Eqs. 6-9).
+
+Only \f$\sigma_{c\theta}\f$ (sigmaSpace) is set by the user; the rest is derived as described in
+TrilateralTuning and TrilateralParams. Use TrilateralFilter to override derived values or to read
+\f$G_\theta\f$ and the region sizes after a call.
+
+**Signals.** The spatial axes of the signal are the axes of src whose size is greater than 1:
+a 1xN or Nx1 matrix is a 1-D signal, an image is 2-D, an N-dimensional cv::Mat (dims >= 3) is
+N-D. A 2-D image and the same data stored as a 1xHxW matrix therefore give the same result.
+Supported depths are CV_8U, CV_16U, CV_32F and CV_64F with 1 to 4 channels; CV_64F is filtered
+in double precision, the other depths in single precision, and integer results are rounded
+and saturated.
+
+**Channels.** A multi-channel signal is filtered as one vector-valued signal: all channels share
+the gradient weights, the region and the detail weights, so edges do not split colours. Every
+norm across channels is the root mean square over the channels, so a C-channel signal whose
+channels are all equal gives, in each channel, the one-channel result. No colour space
+conversion is made: filter the space you want smoothed (e.g. convert to Lab first).
+
+**Interpretations of the paper** (each covered by a test):
+- the \f$\sigma\f$ symbols that the text calls variances are standard deviations;
+- the gradient is the forward difference (§3.1); at the last sample of an axis, where no forward
+  neighbour exists, the backward difference is used, so a linear signal has a constant gradient
+  up to the border;
+- the range term of Eqs. 4-5 is the Euclidean norm of the difference of gradient vectors;
+- \f$G_{avg}\f$ of Eq. 11 averages gradient magnitudes over the samples of the ball of radius
+  \f$\sigma_{c\theta}\f$ that lie inside the signal;
+- the stack follows the paper's recursion (level k holds the min and max of level k-1 at offsets
+  0 and \f$\pm 2^{k-1}\f$), so level k covers half-width \f$2^k-1\f$, not the \f$2^{k-1}\f$ of the
+  text's figure caption. The top level is clipped to the window radius, and the detail filter
+  uses exactly the square that the stack checked, intersected with the ball of radius
+  windowRadius;
+- Eq. 10 is tested per component with "<=" (so a signal with exactly constant gradient keeps its
+  full window even when R is 0);
+- windows are clipped at the signal's border (samples outside do not exist; weights are
+  renormalised). Reflecting the signal instead would make ramps at a border non-linear.
+
+**Non-finite samples** (NaN or +-Inf in any channel of a floating-point signal) are treated as
+missing: they are copied unchanged to dst, take no part in filtering any other sample, and the
+filter treats them as it treats the border.
+
+@param src input signal: CV_8U, CV_16U, CV_32F or CV_64F, 1 to 4 channels, any number of dimensions.
+@param dst output signal of the same size and type as src. May be src itself (in-place).
+@param sigmaSpace \f$\sigma_{c\theta}\f$, in samples: the typical size of the regions smoothed separately; must be finite and > 0.
+@param beta \f$\beta\f$ of Eq. 11, in (0, 1]; the paper uses 0.15 ("values between 0.1 and 0.2 always worked best").
+@param tuning one of TrilateralTuning.
+*/
+CV_EXPORTS_W void trilateralFilter(InputArray src, OutputArray dst, double sigmaSpace,
+                                   double beta = 0.15, int tuning = TRILATERAL_TUNING_NOISE_AWARE);
+
+/** @brief The trilateral filter as an Algorithm: parameters with overrides, and the intermediate
+maps of the last call.
+
+Overrides: a derived value is replaced by the setting when the setting is > 0 (for
+maxRegionLevel: >= 0). Setting only sigmaGradient keeps the §3.3 ties \f$R = \sigma_s = \sigma_{s\theta}\f$
+with the set value (plus the noise floors in TRILATERAL_TUNING_NOISE_AWARE mode).
+
+After filter(), getUsedParams() returns the parameters actually used, getSmoothedGradient() the
+field \f$G_\theta\f$ and getRegionRadius() the half-width of the adaptive region of every sample
+(the kernel radius \f$f_\theta\f$ whose mean the paper's Table 1 reports).
+*/
+class CV_EXPORTS_W TrilateralFilter : public Algorithm
+{
+public:
+    /** @brief Filters src into dst; see trilateralFilter for the supported signals. */
+    CV_WRAP virtual void filter(InputArray src, OutputArray dst) = 0;
+
+    /** @brief \f$\sigma_{c\theta}\f$ in samples (> 0). */
+    CV_WRAP virtual double getSigmaSpace() const = 0;
+    /** @copybrief getSigmaSpace @see getSigmaSpace */
+    CV_WRAP virtual void setSigmaSpace(double sigmaSpace) = 0;
+    /** @brief \f$\beta\f$ of Eq. 11, in (0, 1]. */
+    CV_WRAP virtual double getBeta() const = 0;
+    /** @copybrief getBeta @see getBeta */
+    CV_WRAP virtual void setBeta(double beta) = 0;
+    /** @brief One of TrilateralTuning. */
+    CV_WRAP virtual int getTuning() const = 0;
+    /** @copybrief getTuning @see getTuning */
+    CV_WRAP virtual void setTuning(int tuning) = 0;
+
+    /** @brief Override of \f$\sigma_{s\theta}\f$; 0 derives it (default). */
+    CV_WRAP virtual double getSigmaGradient() const = 0;
+    /** @copybrief getSigmaGradient @see getSigmaGradient */
+    CV_WRAP virtual void setSigmaGradient(double sigmaGradient) = 0;
+    /** @brief Override of the region threshold \f$R\f$; 0 derives it (default). */
+    CV_WRAP virtual double getRegionThreshold() const = 0;
+    /** @copybrief getRegionThreshold @see getRegionThreshold */
+    CV_WRAP virtual void setRegionThreshold(double regionThreshold) = 0;
+    /** @brief Override of the detail range \f$\sigma_s\f$; 0 derives it (default). */
+    CV_WRAP virtual double getSigmaRange() const = 0;
+    /** @copybrief getSigmaRange @see getSigmaRange */
+    CV_WRAP virtual void setSigmaRange(double sigmaRange) = 0;
+    /** @brief Highest min-max stack level to search; -1 derives it from the window radius (default), 0 disables the region growth. */
+    CV_WRAP virtual int getMaxRegionLevel() const = 0;
+    /** @copybrief getMaxRegionLevel @see getMaxRegionLevel */
+    CV_WRAP virtual void setMaxRegionLevel(int maxRegionLevel) = 0;
+
+    /** @brief Parameters used by the last call of filter(); all zero before the first call. */
+    CV_WRAP virtual TrilateralParams getUsedParams() const = 0;
+    /** @brief \f$G_\theta\f$ of the last call: same size as the input signal, CV_32F (CV_64F for
+    CV_64F input), C*D channels, with D the number of spatial axes. Channel c*D+a is the derivative
+    of input channel c along the a-th spatial axis counted from the innermost: for an image,
+    (d/dx, d/dy) per input channel. Empty before the first call. */
+    CV_WRAP virtual void getSmoothedGradient(OutputArray gradient) const = 0;
+    /** @brief Half-width in samples of the adaptive region of every sample of the last call: same size
+    as the input signal, CV_32SC1; -1 where the input sample was not finite. */
+    CV_WRAP virtual void getRegionRadius(OutputArray radius) const = 0;
+};
+
+/** @brief Creates a TrilateralFilter.
+
+@param sigmaSpace \f$\sigma_{c\theta}\f$ in samples, > 0.
+@param beta \f$\beta\f$ of Eq. 11, in (0, 1].
+@param tuning one of TrilateralTuning.
+*/
+CV_EXPORTS_W Ptr<TrilateralFilter> createTrilateralFilter(double sigmaSpace = 4.0, double beta = 0.15,
+                                                          int tuning = TRILATERAL_TUNING_NOISE_AWARE);
+
+//! @}
+
+}} // namespace cv::trilateral
+
+#endif

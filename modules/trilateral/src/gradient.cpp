@@ -1,0 +1,320 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Stage 0: the forward-difference gradient (§3.1) and the two signal statistics that §3.3 and
+// the noise floor derive the parameters from.
+
+#include "precomp.hpp"
+#include "stages_impl.hpp"
+
+namespace cv {
+namespace trilateral {
+namespace impl {
+
+template<typename WT>
+void forwardGradientField(const Layout& L, const Field<WT>& src, const Field<WT>& valid, Field<WT>& grad)
+{
+    const int C = src.components, D = L.ndims, W = L.width();
+    const size_t n = L.total;
+    grad.create(C * D, n);
+    const WT* v = valid.empty() ? nullptr : valid.data;
+    parallel_for_(Range(0, (int)L.lines()), [&](const Range& range) {
+        int coords[kMaxDims];
+        for (int line = range.start; line < range.end; line++)
+        {
+            L.lineCoords(line, coords);
+            const size_t start = (size_t)line * W;
+            for (int a = 0; a < D; a++)
+            {
+                const ptrdiff_t s = L.step[a];
+                const int size = L.size[a];
+                const bool inner = a == D - 1;
+                for (int c = 0; c < C; c++)
+                {
+                    const WT* I = src.plane(c);
+                    WT* g = grad.plane(c * D + L.axisOfComponent(a));
+                    for (int x = 0; x < W; x++)
+                    {
+                        const size_t i = start + x;
+                        const int pos = inner ? x : coords[a];
+                        const bool hasFwd = pos + 1 < size && (!v || v[i + s] != 0);
+                        const bool hasBwd = pos > 0 && (!v || v[i - s] != 0);
+                        WT d = 0;
+                        if (v && v[i] == 0)
+                            d = 0;
+                        else if (hasFwd)
+                            d = I[i + s] - I[i];
+                        else if (hasBwd)
+                            d = I[i] - I[i - s];
+                        g[i] = d;
+                    }
+                }
+            }
+        }
+    });
+}
+
+template<typename WT>
+double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels, const Field<WT>& valid, double radius)
+{
+    const int K = grad.components, D = L.ndims, W = L.width();
+    const size_t n = L.total, lines = L.lines();
+    CV_Assert(D >= 1 && K == channels * D);
+    const WT* v = valid.empty() ? nullptr : valid.data;
+
+    // Prefix sums of the magnitude (and of the valid count) along every line.
+    std::vector<double> prefix(lines * (W + 1));
+    std::vector<int> count(v ? lines * (W + 1) : 0);
+    parallel_for_(Range(0, (int)lines), [&](const Range& range) {
+        for (int line = range.start; line < range.end; line++)
+        {
+            double* P = &prefix[(size_t)line * (W + 1)];
+            int* Q = v ? &count[(size_t)line * (W + 1)] : nullptr;
+            P[0] = 0;
+            if (Q) Q[0] = 0;
+            for (int x = 0; x < W; x++)
+            {
+                const size_t i = (size_t)line * W + x;
+                double m2 = 0;
+                for (int k = 0; k < K; k++)
+                {
+                    const double g = grad.data[(size_t)k * n + i];
+                    m2 += g * g;
+                }
+                const bool ok = !v || v[i] != 0;
+                P[x + 1] = P[x] + (ok ? std::sqrt(m2 / channels) : 0.0);
+                if (Q) Q[x + 1] = Q[x] + (ok ? 1 : 0);
+            }
+        }
+    });
+
+    // The ball as runs along the innermost axis: one run per offset of the outer axes.
+    struct Run { std::vector<int> o; int half; };
+    std::vector<Run> runs;
+    {
+        const int lim = (int)std::floor(radius);
+        std::vector<int> o(std::max(D - 1, 0), -lim);
+        for (;;)
+        {
+            double n2 = 0;
+            for (int a = 0; a < D - 1; a++)
+                n2 += (double)o[a] * o[a];
+            if (n2 <= radius * radius)
+                runs.push_back(Run{o, (int)std::floor(std::sqrt(radius * radius - n2) + 1e-9)});
+            int a = D - 2;
+            while (a >= 0 && o[a] == lim) { o[a] = -lim; a--; }
+            if (a < 0) break;
+            o[a]++;
+        }
+    }
+
+    std::vector<double> lineMax(lines, -DBL_MAX), lineMin(lines, DBL_MAX);
+    parallel_for_(Range(0, (int)lines), [&](const Range& range) {
+        int coords[kMaxDims];
+        std::vector<size_t> nbLine;
+        std::vector<int> nbHalf;
+        for (int line = range.start; line < range.end; line++)
+        {
+            L.lineCoords(line, coords);
+            nbLine.clear(); nbHalf.clear();
+            for (const Run& r : runs)
+            {
+                ptrdiff_t d = 0;
+                bool inside = true;
+                for (int a = 0; a < D - 1 && inside; a++)
+                {
+                    const int c = coords[a] + r.o[a];
+                    inside = c >= 0 && c < L.size[a];
+                    d += (ptrdiff_t)r.o[a] * L.step[a];
+                }
+                if (inside)
+                {
+                    nbLine.push_back((size_t)((ptrdiff_t)line * W + d) / W);
+                    nbHalf.push_back(r.half);
+                }
+            }
+            double mx = -DBL_MAX, mn = DBL_MAX;
+            for (int x = 0; x < W; x++)
+            {
+                if (v && v[(size_t)line * W + x] == 0)
+                    continue;
+                double S = 0, N = 0;
+                for (size_t j = 0; j < nbLine.size(); j++)
+                {
+                    const int lo = std::max(0, x - nbHalf[j]);
+                    const int hi = std::min(W - 1, x + nbHalf[j]);
+                    const size_t base = nbLine[j] * (W + 1);
+                    S += prefix[base + hi + 1] - prefix[base + lo];
+                    N += v ? (double)(count[base + hi + 1] - count[base + lo]) : (double)(hi - lo + 1);
+                }
+                if (N > 0)
+                {
+                    const double g = S / N;
+                    mx = std::max(mx, g);
+                    mn = std::min(mn, g);
+                }
+            }
+            lineMax[line] = mx;
+            lineMin[line] = mn;
+        }
+    });
+    double mx = -DBL_MAX, mn = DBL_MAX;
+    for (size_t i = 0; i < lines; i++)
+    {
+        mx = std::max(mx, lineMax[i]);
+        mn = std::min(mn, lineMin[i]);
+    }
+    return mx >= mn ? mx - mn : 0.0;
+}
+
+template<typename WT>
+double estimateNoiseField(const Layout& L, const Field<WT>& src, const Field<WT>& valid)
+{
+    const int C = src.components, D = L.ndims, W = L.width();
+    const size_t n = L.total, lines = L.lines();
+    std::vector<int> axes;
+    for (int a = 0; a < D; a++)
+        if (L.size[a] >= 3)
+            axes.push_back(a);
+    if (axes.empty())
+        return 0.0;
+
+    // Where the product stencil is defined: interior along the used axes, all inputs finite.
+    std::vector<uchar> usable(n, 1);
+    {
+        std::vector<uchar> tmp(n);
+        for (size_t i = 0; i < n; i++)
+            usable[i] = valid.empty() || valid.data[i] != 0;
+        for (int a : axes)
+        {
+            const ptrdiff_t s = L.step[a];
+            const int size = L.size[a];
+            for (size_t i = 0; i < n; i++)
+            {
+                const int pos = (int)((i / (size_t)s) % (size_t)size);
+                tmp[i] = pos > 0 && pos < size - 1 && usable[i - s] && usable[i] && usable[i + s];
+            }
+            usable.swap(tmp);
+        }
+    }
+
+    std::vector<float> absVals;
+    std::vector<WT> bufA(n), bufB(n);
+    for (int c = 0; c < C; c++)
+    {
+        std::copy(src.plane(c), src.plane(c) + n, bufA.begin());
+        for (int a : axes)
+        {
+            const ptrdiff_t s = L.step[a];
+            const int size = L.size[a];
+            parallel_for_(Range(0, (int)lines), [&](const Range& range) {
+                int coords[kMaxDims];
+                for (int line = range.start; line < range.end; line++)
+                {
+                    L.lineCoords(line, coords);
+                    for (int x = 0; x < W; x++)
+                    {
+                        const size_t i = (size_t)line * W + x;
+                        const int pos = a == D - 1 ? x : coords[a];
+                        bufB[i] = (pos > 0 && pos < size - 1) ? bufA[i - s] - 2 * bufA[i] + bufA[i + s] : (WT)0;
+                    }
+                }
+            });
+            bufA.swap(bufB);
+        }
+        for (size_t i = 0; i < n; i++)
+            if (usable[i])
+                absVals.push_back((float)std::abs(bufA[i]));
+    }
+    if (absVals.empty())
+        return 0.0;
+    const size_t mid = absVals.size() / 2;
+    std::nth_element(absVals.begin(), absVals.begin() + mid, absVals.end());
+    const double med = absVals[mid];
+    return 1.4826 * med / std::sqrt(std::pow(6.0, (double)axes.size()));
+}
+
+#define TRILATERAL_INSTANTIATE_GRADIENT(WT) \
+    template void forwardGradientField<WT>(const Layout&, const Field<WT>&, const Field<WT>&, Field<WT>&); \
+    template double gradientSpreadField<WT>(const Layout&, const Field<WT>&, int, const Field<WT>&, double); \
+    template double estimateNoiseField<WT>(const Layout&, const Field<WT>&, const Field<WT>&);
+TRILATERAL_INSTANTIATE_GRADIENT(float)
+TRILATERAL_INSTANTIATE_GRADIENT(double)
+#undef TRILATERAL_INSTANTIATE_GRADIENT
+
+} // namespace impl
+
+namespace stages {
+
+namespace {
+
+template<typename WT>
+void forwardGradientT(const Mat& src, OutputArray gradOut)
+{
+    using namespace impl;
+    const Layout L = Layout::of(src);
+    CV_CheckGE(L.ndims, 1, "src must have at least one axis of size > 1");
+    Field<WT> I, valid, grad;
+    toPlanar(src, I, valid);
+    forwardGradientField(L, I, valid, grad);
+    planarToMat(grad, src, gradOut);
+}
+
+template<typename WT>
+double gradientSpreadT(const Mat& grad, int channels, double radius)
+{
+    using namespace impl;
+    const Layout L = Layout::of(grad);
+    Field<WT> g, valid;
+    matToPlanar(grad, g);
+    return gradientSpreadField(L, g, channels, valid, radius);
+}
+
+} // namespace
+
+void forwardGradient(InputArray srcArr, OutputArray grad)
+{
+    Mat src = srcArr.getMat();
+    impl::checkSignal(src, "src");
+    if (!src.isContinuous())
+        src = src.clone();
+    if (src.depth() == CV_64F)
+        forwardGradientT<double>(src, grad);
+    else
+        forwardGradientT<float>(src, grad);
+}
+
+double gradientSpread(InputArray gradArr, int channels, double radius)
+{
+    Mat grad = gradArr.getMat();
+    CV_Assert(!grad.empty());
+    CV_CheckGE(channels, 1, "channels must be >= 1");
+    CV_Check(radius, radius >= 0 && cvIsInf(radius) == 0, "radius must be finite and >= 0");
+    const int D = impl::Layout::of(grad).ndims;
+    CV_CheckEQ(grad.channels(), channels * D, "grad must have channels * (number of spatial axes) channels");
+    CV_CheckDepth(grad.depth(), grad.depth() == CV_32F || grad.depth() == CV_64F, "grad must be CV_32F or CV_64F");
+    return grad.depth() == CV_64F ? gradientSpreadT<double>(grad, channels, radius)
+                                  : gradientSpreadT<float>(grad, channels, radius);
+}
+
+double estimateNoise(InputArray srcArr)
+{
+    Mat src = srcArr.getMat();
+    impl::checkSignal(src, "src");
+    if (!src.isContinuous())
+        src = src.clone();
+    const impl::Layout L = impl::Layout::of(src);
+    if (src.depth() == CV_64F)
+    {
+        impl::Field<double> I, valid;
+        impl::toPlanar(src, I, valid);
+        return impl::estimateNoiseField(L, I, valid);
+    }
+    impl::Field<float> I, valid;
+    impl::toPlanar(src, I, valid);
+    return impl::estimateNoiseField(L, I, valid);
+}
+
+} // namespace stages
+}} // namespace cv::trilateral

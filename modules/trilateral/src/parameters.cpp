@@ -1,0 +1,80 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// §3.3: every parameter but sigma_c_theta is derived from the signal, plus this module's noise
+// floor (TRILATERAL_TUNING_NOISE_AWARE).
+
+#include "precomp.hpp"
+#include "stages_impl.hpp"
+
+namespace cv {
+namespace trilateral {
+
+TrilateralParams::TrilateralParams()
+    : sigmaSpace(0), sigmaGradient(0), regionThreshold(0), sigmaRange(0), windowRadius(0),
+      maxRegionLevel(-1), gradientSpread(0), noiseSigma(0)
+{
+}
+
+namespace impl {
+
+namespace {
+bool finite(double v) { return cvIsNaN(v) == 0 && cvIsInf(v) == 0; }
+}
+
+void checkSigmaSpace(double sigmaSpace)
+{
+    CV_Check(sigmaSpace, finite(sigmaSpace) && sigmaSpace > 0, "sigmaSpace must be finite and > 0");
+}
+
+void checkBeta(double beta)
+{
+    CV_Check(beta, finite(beta) && beta > 0 && beta <= 1, "beta must be in (0, 1]");
+}
+
+void checkTuning(int tuning)
+{
+    CV_Check(tuning, tuning == TRILATERAL_TUNING_PAPER || tuning == TRILATERAL_TUNING_NOISE_AWARE,
+             "tuning must be TRILATERAL_TUNING_PAPER or TRILATERAL_TUNING_NOISE_AWARE");
+}
+
+double negInvTwoSigma2(double sigma, int channels)
+{
+    const double v = 2.0 * sigma * sigma * channels;
+    return v > 1e-30 ? -1.0 / v : -1e30;   // sigma 0: only exactly equal values keep a weight
+}
+
+TrilateralParams deriveParamsFromStats(int dims, double sigmaSpace, double beta, int tuning,
+                                       double gradientSpread, double noiseSigma, int windowRadius,
+                                       const TrilateralParams& overrides)
+{
+    TrilateralParams p;
+    p.sigmaSpace = sigmaSpace;
+    p.windowRadius = windowRadius;
+    p.gradientSpread = gradientSpread;
+    const bool noiseAware = tuning == TRILATERAL_TUNING_NOISE_AWARE;
+    p.noiseSigma = noiseAware ? noiseSigma : 0.0;
+
+    // Eq. 11 and the ties R = sigma_s = sigma_s_theta; an explicit sigmaGradient replaces the base.
+    const double base = overrides.sigmaGradient > 0 ? overrides.sigmaGradient : beta * gradientSpread;
+
+    // Noise floors (zero in paper mode). A forward-difference gradient component carries noise of
+    // variance 2 sigma_n^2, so the difference of two gradient vectors has a norm of about
+    // 2 sqrt(D) sigma_n; the detail of a sample against the plane through another carries about
+    // sqrt(2) sigma_n, and twice that keeps noise inside the range Gaussian.
+    const double sn = p.noiseSigma;
+    const double floorGradient = 2.0 * std::sqrt((double)dims) * sn;
+    const double floorRange = 2.0 * std::sqrt(2.0) * sn;
+    const double floorRegion = floorGradient;
+
+    p.sigmaGradient = overrides.sigmaGradient > 0 ? overrides.sigmaGradient : std::max(base, floorGradient);
+    p.regionThreshold = overrides.regionThreshold > 0 ? overrides.regionThreshold : std::max(base, floorRegion);
+    p.sigmaRange = overrides.sigmaRange > 0 ? overrides.sigmaRange : std::max(base, floorRange);
+    const int top = stages::stackTopLevel(windowRadius);
+    p.maxRegionLevel = overrides.maxRegionLevel >= 0 ? std::min(overrides.maxRegionLevel, top) : top;
+    return p;
+}
+
+} // namespace impl
+}} // namespace cv::trilateral

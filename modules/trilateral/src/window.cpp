@@ -1,0 +1,125 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#include "precomp.hpp"
+#include "window.hpp"
+
+namespace cv {
+namespace trilateral {
+namespace impl {
+
+int windowRadiusFor(const Layout& L, double sigma)
+{
+    const int reach = std::max(1, L.maxReach());
+    const double r = std::ceil(3.0 * sigma - 1e-9);
+    return (int)std::max(1.0, std::min((double)reach, r));
+}
+
+template<typename WT>
+Window<WT>::Window(const Layout& L, double sigma, int radius_) : D(L.ndims), radius(radius_)
+{
+    CV_Assert(D >= 1 && radius >= 0);
+    struct Tap { int cheb; std::vector<int> o; };
+    std::vector<Tap> taps;
+    std::vector<int> o(D, 0), lim(D);
+    for (int a = 0; a < D; a++)
+        lim[a] = std::min(radius, L.size[a] - 1);
+    for (int a = 0; a < D; a++)
+        o[a] = -lim[a];
+    const long long r2 = (long long)radius * radius;
+    for (;;)
+    {
+        long long n2 = 0;
+        int ch = 0;
+        for (int a = 0; a < D; a++)
+        {
+            n2 += (long long)o[a] * o[a];
+            ch = std::max(ch, std::abs(o[a]));
+        }
+        if (n2 <= r2)
+            taps.push_back(Tap{ch, o});
+        int a = D - 1;
+        while (a >= 0 && o[a] == lim[a])
+        {
+            o[a] = -lim[a];
+            a--;
+        }
+        if (a < 0)
+            break;
+        o[a]++;
+    }
+    std::stable_sort(taps.begin(), taps.end(), [](const Tap& x, const Tap& y) { return x.cheb < y.cheb; });
+
+    const double inv2s2 = 1.0 / (2.0 * sigma * sigma);
+    const size_t n = taps.size();
+    delta.resize(n); dx.resize(n); weight.resize(n); cheb.resize(n);
+    zeta.resize(n * D); outer.resize(n * (D - 1));
+    for (size_t t = 0; t < n; t++)
+    {
+        const std::vector<int>& off = taps[t].o;
+        ptrdiff_t d = 0;
+        double n2 = 0;
+        for (int a = 0; a < D; a++)
+        {
+            d += off[a] * L.step[a];
+            n2 += (double)off[a] * off[a];
+            zeta[t * D + (D - 1 - a)] = (WT)off[a];   // component 0 is the innermost axis
+        }
+        for (int a = 0; a < D - 1; a++)
+            outer[t * (D - 1) + a] = off[a];
+        delta[t] = d;
+        dx[t] = off[D - 1];
+        weight[t] = (WT)std::exp(-n2 * inv2s2);
+        cheb[t] = (WT)taps[t].cheb;
+    }
+}
+
+template<typename WT>
+void LineTaps<WT>::select(const Window<WT>& w, const Layout& L, size_t line)
+{
+    const int D = w.D;
+    int coords[kMaxDims];
+    L.lineCoords(line, coords);
+    delta.clear(); dx.clear(); weight.clear(); cheb.clear(); zeta.clear();
+    endForRadius.assign(w.radius + 1, 0);
+    for (int t = 0; t < w.count(); t++)
+    {
+        bool inside = true;
+        for (int a = 0; a < D - 1 && inside; a++)
+        {
+            const int c = coords[a] + w.outer[(size_t)t * (D - 1) + a];
+            inside = c >= 0 && c < L.size[a];
+        }
+        if (!inside)
+            continue;
+        delta.push_back(w.delta[t]);
+        dx.push_back(w.dx[t]);
+        weight.push_back(w.weight[t]);
+        cheb.push_back(w.cheb[t]);
+        zeta.insert(zeta.end(), w.zeta.begin() + (size_t)t * D, w.zeta.begin() + (size_t)(t + 1) * D);
+        endForRadius[(int)w.cheb[t]] = (int)delta.size();
+    }
+    for (int h = 1; h <= w.radius; h++)
+        endForRadius[h] = std::max(endForRadius[h], endForRadius[h - 1]);
+}
+
+template<typename WT>
+kernels::TapRow<WT> LineTaps<WT>::row(int count) const
+{
+    kernels::TapRow<WT> r;
+    r.delta = delta.data();
+    r.dx = dx.data();
+    r.weight = weight.data();
+    r.cheb = cheb.data();
+    r.zeta = zeta.data();
+    r.count = count;
+    return r;
+}
+
+template struct Window<float>;
+template struct Window<double>;
+template struct LineTaps<float>;
+template struct LineTaps<double>;
+
+}}} // namespace cv::trilateral::impl

@@ -1,0 +1,54 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_TRILATERAL_WINDOW_HPP
+#define OPENCV_TRILATERAL_WINDOW_HPP
+
+#include "signal.hpp"
+#include "kernels.hpp"
+
+namespace cv {
+namespace trilateral {
+namespace impl {
+
+//! Samples per work item along the innermost axis: fixed, so that results do not depend on the
+//! number of threads.
+enum { kChunk = 1024 };
+
+/** The taps of the domain Gaussian: every offset zeta with |zeta| <= radius (Euclidean) that can
+reach inside the signal, weight exp(-|zeta|^2 / (2 sigma^2)), sorted by Chebyshev norm. */
+template<typename WT>
+struct Window
+{
+    int D = 0;
+    int radius = 0;
+    std::vector<ptrdiff_t> delta;
+    std::vector<int> dx;
+    std::vector<WT> weight, cheb, zeta;
+    std::vector<int> outer;     //!< offsets along axes 0..D-2, D-1 per tap
+
+    Window(const Layout& L, double sigma, int radius);
+    int count() const { return (int)delta.size(); }
+};
+
+/** The taps of a Window that stay inside the signal along the outer axes for one line. */
+template<typename WT>
+struct LineTaps
+{
+    std::vector<ptrdiff_t> delta;
+    std::vector<int> dx;
+    std::vector<WT> weight, cheb, zeta;
+    std::vector<int> endForRadius;  //!< number of taps with Chebyshev norm <= h
+
+    void select(const Window<WT>& w, const Layout& L, size_t line);
+    kernels::TapRow<WT> row(int count) const;
+    kernels::TapRow<WT> all() const { return row((int)delta.size()); }
+};
+
+//! Window radius for a domain sigma: ceil(3 sigma), at least 1, at most the signal's reach.
+int windowRadiusFor(const Layout& L, double sigma);
+
+}}} // namespace cv::trilateral::impl
+
+#endif

@@ -1,0 +1,39 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_TRILATERAL_TEST_PRECOMP_HPP
+#define OPENCV_TRILATERAL_TEST_PRECOMP_HPP
+
+// Inside OpenCV's build this is OpenCV's test framework; in the standalone build the shim in
+// test/compat provides the same names on plain GoogleTest.
+#include "opencv2/ts.hpp"
+#include "opencv2/core.hpp"
+#include "opencv2/imgproc.hpp"
+#include "opencv2/imgcodecs.hpp"
+#include "opencv2/core/utils/filesystem.hpp"
+#include "opencv2/trilateral.hpp"
+#include "opencv2/trilateral/stages.hpp"
+
+#include <cstdlib>
+#include <string>
+
+namespace opencv_test {
+using namespace cv::trilateral;
+
+//! Folder with the evaluation data; empty when it is not there (tests that need it skip).
+inline std::string sharedDataDir()
+{
+    const char* env = std::getenv("TRILATERAL_SHARED_DIR");
+    std::string dir = env ? env : "";
+#ifdef TRILATERAL_SHARED_DIR
+    if (dir.empty())
+        dir = TRILATERAL_SHARED_DIR;
+#endif
+    if (!dir.empty() && !cv::utils::fs::exists(dir + "/data"))
+        dir.clear();
+    return dir;
+}
+} // namespace opencv_test
+
+#endif

@@ -1,0 +1,200 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Filters an image (anything cv::imread reads, .hdr and .exr included) with the trilateral filter.
+//
+//   trilateral_filter INPUT OUTPUT [--sigma=S] [--beta=B] [--tuning=paper|noise] [--regions=FILE] [--bench]
+
+#include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/trilateral.hpp>
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+namespace {
+
+const char* keys =
+    "{@input     |        | input image (any format cv::imread reads, including .hdr and .exr)}"
+    "{@output    |        | output image; float results need .exr, .hdr, .tif or .tiff (or .pfm)}"
+    "{sigma      | 4      | spatial sigma of the filter, in pixels (the one user parameter)}"
+    "{beta       | 0.15   | beta of Eq. 11 in (0, 1]}"
+    "{tuning     | noise  | parameter derivation: 'paper' (Sec. 3.3 as written) or 'noise' (with a noise floor)}"
+    "{regions    |        | also write a false-colour picture of the adaptive region radius to this file}"
+    "{bench      |        | time the filter beside cv::bilateralFilter with the same spatial sigma and window}"
+    "{repeat     | 5      | timing runs for --bench (the median is printed)}"
+    "{help h     |        | show this help}";
+
+std::string lowerExtension(const std::string& path)
+{
+    const size_t dot = path.find_last_of('.');
+    std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
+    for (char& c : ext)
+        c = (char)std::tolower((unsigned char)c);
+    return ext;
+}
+
+bool formatHoldsFloat(const std::string& path)
+{
+    const std::string e = lowerExtension(path);
+    return e == "exr" || e == "hdr" || e == "pic" || e == "tif" || e == "tiff" || e == "pfm";
+}
+
+double medianMs(std::vector<double> t)
+{
+    std::sort(t.begin(), t.end());
+    return t[t.size() / 2];
+}
+
+template<typename F>
+double timeMs(F f, int repeat)
+{
+    std::vector<double> t;
+    for (int i = 0; i < repeat; i++)
+    {
+        const int64 t0 = cv::getTickCount();
+        f();
+        t.push_back((cv::getTickCount() - t0) * 1000.0 / cv::getTickFrequency());
+    }
+    return medianMs(t);
+}
+
+void writeRegions(const std::string& path, const cv::Mat& radius, int windowRadius)
+{
+    cv::Mat r8;
+    radius.convertTo(r8, CV_8U, 255.0 / std::max(1, windowRadius));
+    cv::Mat colour;
+    cv::applyColorMap(r8, colour, cv::COLORMAP_VIRIDIS);
+    colour.setTo(cv::Scalar::all(0), radius < 0);
+    if (!cv::imwrite(path, colour))
+        throw std::runtime_error("cannot write " + path);
+}
+
+int run(int argc, char** argv)
+{
+    cv::CommandLineParser parser(argc, argv, keys);
+    parser.about("Trilateral filter (Choudhury & Tumblin 2003) of an image.");
+    if (parser.has("help"))
+    {
+        parser.printMessage();
+        return 0;
+    }
+    const std::string input = parser.get<std::string>("@input");
+    const std::string output = parser.get<std::string>("@output");
+    const double sigma = parser.get<double>("sigma");
+    const double beta = parser.get<double>("beta");
+    const std::string tuningName = parser.get<std::string>("tuning");
+    const std::string regions = parser.get<std::string>("regions");
+    const bool bench = parser.has("bench");
+    const int repeat = std::max(1, parser.get<int>("repeat"));
+    if (!parser.check())
+    {
+        parser.printErrors();
+        return 2;
+    }
+    if (input.empty() || (output.empty() && !bench))
+    {
+        parser.printMessage();
+        return 2;
+    }
+    int tuning;
+    if (tuningName == "paper")
+        tuning = cv::trilateral::TRILATERAL_TUNING_PAPER;
+    else if (tuningName == "noise")
+        tuning = cv::trilateral::TRILATERAL_TUNING_NOISE_AWARE;
+    else
+    {
+        std::cerr << "--tuning must be 'paper' or 'noise'\n";
+        return 2;
+    }
+
+    cv::Mat src = cv::imread(input, cv::IMREAD_UNCHANGED);
+    if (src.empty())
+    {
+        std::cerr << "cannot read " << input << "\n";
+        return 1;
+    }
+    const bool isFloat = src.depth() == CV_32F || src.depth() == CV_64F;
+    if (!output.empty() && isFloat && !formatHoldsFloat(output))
+    {
+        std::cerr << input << " holds floating-point data: write it to .exr, .hdr, .tif or .pfm, not ." << lowerExtension(output) << "\n";
+        return 2;
+    }
+
+    cv::Ptr<cv::trilateral::TrilateralFilter> filter = cv::trilateral::createTrilateralFilter(sigma, beta, tuning);
+    cv::Mat dst;
+    const double ms = timeMs([&] { filter->filter(src, dst); }, 1);
+    const cv::trilateral::TrilateralParams p = filter->getUsedParams();
+    cv::Mat radius;
+    filter->getRegionRadius(radius);
+    cv::Mat validRadius = radius >= 0;
+    std::cout << input << ": " << src.cols << "x" << src.rows << ", " << src.channels() << " channel(s), "
+              << cv::typeToString(src.type()) << "\n"
+              << "  sigmaSpace " << p.sigmaSpace << ", sigmaGradient " << p.sigmaGradient
+              << ", regionThreshold " << p.regionThreshold << ", sigmaRange " << p.sigmaRange
+              << ", window radius " << p.windowRadius << ", max level " << p.maxRegionLevel
+              << ", noise " << p.noiseSigma << "\n"
+              << "  mean region radius " << cv::mean(radius, validRadius)[0]
+              << " px, filtered in " << ms << " ms\n";
+
+    if (!output.empty() && !cv::imwrite(output, dst))
+    {
+        std::cerr << "cannot write " << output << "\n";
+        return 1;
+    }
+    if (!regions.empty())
+    {
+        if (radius.dims != 2)
+        {
+            std::cerr << "--regions needs a 2-D image\n";
+            return 2;
+        }
+        writeRegions(regions, radius, p.windowRadius);
+    }
+
+    if (bench)
+    {
+        // cv::bilateralFilter takes 8U or 32F with 1 or 3 channels: compare on such a copy.
+        cv::Mat b = src;
+        if (b.channels() == 4)
+            cv::cvtColor(b, b, cv::COLOR_BGRA2BGR);
+        else if (b.channels() == 2)
+            cv::extractChannel(b, b, 0);
+        if (b.depth() != CV_8U && b.depth() != CV_32F)
+            b.convertTo(b, CV_32F);
+        const int d = 2 * (int)std::ceil(3 * sigma) + 1;
+        double minV, maxV;
+        cv::minMaxLoc(b.reshape(1), &minV, &maxV);
+        const double sigmaColor = b.depth() == CV_8U ? 30.0 : 0.1 * (maxV - minV);
+        cv::Mat out;
+        const double tTri = timeMs([&] { cv::trilateral::trilateralFilter(b, out, sigma, beta, tuning); }, repeat);
+        const double tBil = timeMs([&] { cv::bilateralFilter(b, out, d, sigmaColor, sigma); }, repeat);
+        std::cout << "bench (" << cv::typeToString(b.type()) << ", " << cv::getNumThreads() << " threads, median of "
+                  << repeat << "):\n"
+                  << "  trilateralFilter(sigma=" << sigma << ")            " << tTri << " ms\n"
+                  << "  bilateralFilter(d=" << d << ", sigmaSpace=" << sigma << ")  " << tBil << " ms\n"
+                  << "  ratio trilateral / bilateral  " << tTri / tBil << "\n";
+    }
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    // Debian's OpenCV reads OpenEXR only when asked to.
+    setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0);
+    try
+    {
+        return run(argc, argv);
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "error: " << e.what() << "\n";
+        return 1;
+    }
+}
