@@ -19,8 +19,8 @@ if(COMMAND ocv_define_module)
   return()
 endif()
 
-file(GLOB trilateral_sources "${CMAKE_CURRENT_LIST_DIR}/src/*.cpp")
-file(GLOB trilateral_headers "${CMAKE_CURRENT_LIST_DIR}/include/opencv2/*.hpp"
+file(GLOB trilateral_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/src/*.cpp")
+file(GLOB trilateral_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/include/opencv2/*.hpp"
                              "${CMAKE_CURRENT_LIST_DIR}/include/opencv2/trilateral/*.hpp")
 add_library(opencv_trilateral SHARED ${trilateral_sources} ${trilateral_headers})
 target_include_directories(opencv_trilateral

@@ -61,12 +61,16 @@ TrilateralParams deriveParamsFromStats(int dims, double sigmaSpace, double beta,
 
     // Noise floors (zero in paper mode). A forward-difference gradient component carries noise of
     // variance 2 sigma_n^2, so the difference of two gradient vectors has a norm of about
-    // 2 sqrt(D) sigma_n; the detail of a sample against the plane through another carries about
-    // sqrt(2) sigma_n, and twice that keeps noise inside the range Gaussian.
-    const double sn = p.noiseSigma;
-    const double floorGradient = 2.0 * std::sqrt((double)dims) * sn;
-    const double floorRange = 2.0 * std::sqrt(2.0) * sn;
-    const double floorRegion = floorGradient;
+    // nu = 2 sqrt(D) sigma_n. The gradient stage must average such differences rather than reject
+    // them (3 nu); the region threshold must not split a region on one of them (nu); the detail of
+    // a sample against the plane through another carries about sqrt(2) sigma_n, and
+    // sigma_s = 4 sigma_n keeps it inside the range Gaussian. The factors were chosen on noisy
+    // piecewise-linear 1-D and 2-D signals (see the accuracy tests); where sigma_n is small against
+    // the signal's gradient variation, the floors stay below the paper's values and change nothing.
+    const double nu = 2.0 * std::sqrt((double)dims) * p.noiseSigma;
+    const double floorGradient = 3.0 * nu;
+    const double floorRegion = nu;
+    const double floorRange = 4.0 * p.noiseSigma;
 
     p.sigmaGradient = overrides.sigmaGradient > 0 ? overrides.sigmaGradient : std::max(base, floorGradient);
     p.regionThreshold = overrides.regionThreshold > 0 ? overrides.regionThreshold : std::max(base, floorRegion);

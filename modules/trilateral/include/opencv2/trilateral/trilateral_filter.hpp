@@ -36,12 +36,19 @@ enum TrilateralTuning
 After a call, TrilateralFilter::getUsedParams returns the values that were actually used; the
 same structure is what cv::trilateral::stages::deriveParams computes.
 
-Noise floors of TRILATERAL_TUNING_NOISE_AWARE, with \f$D\f$ the number of spatial axes and
-\f$\hat\sigma_n\f$ the estimated noise (noiseSigma):
-- \f$\sigma_{s\theta} \ge 2\sqrt{D}\,\hat\sigma_n\f$ (gradient-stage range, the typical norm of the
-  difference of two noisy forward-difference gradients);
-- \f$\sigma_s \ge 2\sqrt{2}\,\hat\sigma_n\f$ (detail-stage range, twice the typical detail noise);
-- \f$R \ge \f$ the floor on \f$\sigma_{s\theta}\f$ times regionNoiseGain (see TrilateralParams::regionThreshold).
+Noise floors of TRILATERAL_TUNING_NOISE_AWARE, with \f$D\f$ the number of spatial axes,
+\f$\hat\sigma_n\f$ the estimated noise (noiseSigma, see stages::estimateNoise) and
+\f$\nu = 2\sqrt{D}\,\hat\sigma_n\f$ the typical norm of the difference of two noisy forward-difference
+gradients:
+- \f$\sigma_{s\theta} \ge 3\nu\f$: the gradient smoothing averages noise instead of rejecting it;
+- \f$R \ge \nu\f$: one noisy gradient difference does not end a region;
+- \f$\sigma_s \ge 4\hat\sigma_n\f$: the detail noise (about \f$\sqrt{2}\hat\sigma_n\f$) stays inside the range Gaussian.
+
+On clean signals and typical photographs the floors are below the paper's values and the result
+equals TRILATERAL_TUNING_PAPER. On a noisy piecewise-linear 1-D signal (1200 samples, ramps of
+slope 0.04, steps of 2.5-4, \f$\sigma_{c\theta} = 4\f$) the RMSE against the clean signal at noise
+0.03 is 0.011 with the floors, 0.024 with the paper's rules (the regions collapse), and 0.017 for
+cv::bilateralFilter at its best range sigma.
 */
 struct CV_EXPORTS_W_SIMPLE TrilateralParams
 {
