@@ -64,8 +64,8 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
     const WT* v = valid.empty() ? nullptr : valid.data;
 
     // Prefix sums of the magnitude (and of the valid count) along every line.
-    std::vector<double> prefix(lines * (W + 1));
-    std::vector<int> count(v ? lines * (W + 1) : 0);
+    AutoBuffer<double> prefix(lines * (W + 1));
+    AutoBuffer<int> count(v ? lines * (W + 1) : 1);
     parallel_for_(Range(0, (int)lines), [&](const Range& range) {
         for (int line = range.start; line < range.end; line++)
         {
@@ -112,12 +112,12 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
     std::vector<double> lineMax(lines, -DBL_MAX), lineMin(lines, DBL_MAX);
     parallel_for_(Range(0, (int)lines), [&](const Range& range) {
         int coords[kMaxDims];
-        std::vector<size_t> nbLine;
-        std::vector<int> nbHalf;
+        std::vector<double> S(W), N(W);
         for (int line = range.start; line < range.end; line++)
         {
             L.lineCoords(line, coords);
-            nbLine.clear(); nbHalf.clear();
+            std::fill(S.begin(), S.end(), 0.0);
+            std::fill(N.begin(), N.end(), 0.0);
             for (const Run& r : runs)
             {
                 ptrdiff_t d = 0;
@@ -128,32 +128,41 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
                     inside = c >= 0 && c < L.size[a];
                     d += (ptrdiff_t)r.o[a] * L.step[a];
                 }
-                if (inside)
+                if (!inside)
+                    continue;
+                const size_t base = ((size_t)((ptrdiff_t)line * W + d) / W) * (W + 1);
+                const double* P = &prefix[base];
+                const int* Q = v ? &count[base] : nullptr;
+                const int h = r.half;
+                // Sum over [x - h, x + h] clipped to the line, in three branch-free pieces.
+                const int a0 = std::min(h, W), a1 = std::max(a0, W - h);
+                for (int x = 0; x < a0; x++)
                 {
-                    nbLine.push_back((size_t)((ptrdiff_t)line * W + d) / W);
-                    nbHalf.push_back(r.half);
+                    const int hi = std::min(W - 1, x + h);
+                    S[x] += P[hi + 1] - P[0];
+                    N[x] += Q ? Q[hi + 1] - Q[0] : hi + 1;
+                }
+                for (int x = a0; x < a1; x++)
+                {
+                    S[x] += P[x + h + 1] - P[x - h];
+                    N[x] += Q ? Q[x + h + 1] - Q[x - h] : 2 * h + 1;
+                }
+                for (int x = a1; x < W; x++)
+                {
+                    const int lo = std::max(0, x - h);
+                    S[x] += P[W] - P[lo];
+                    N[x] += Q ? Q[W] - Q[lo] : W - lo;
                 }
             }
             double mx = -DBL_MAX, mn = DBL_MAX;
+            const WT* vl = v ? v + (size_t)line * W : nullptr;
             for (int x = 0; x < W; x++)
             {
-                if (v && v[(size_t)line * W + x] == 0)
+                if ((vl && vl[x] == 0) || N[x] <= 0)
                     continue;
-                double S = 0, N = 0;
-                for (size_t j = 0; j < nbLine.size(); j++)
-                {
-                    const int lo = std::max(0, x - nbHalf[j]);
-                    const int hi = std::min(W - 1, x + nbHalf[j]);
-                    const size_t base = nbLine[j] * (W + 1);
-                    S += prefix[base + hi + 1] - prefix[base + lo];
-                    N += v ? (double)(count[base + hi + 1] - count[base + lo]) : (double)(hi - lo + 1);
-                }
-                if (N > 0)
-                {
-                    const double g = S / N;
-                    mx = std::max(mx, g);
-                    mn = std::min(mn, g);
-                }
+                const double g = S[x] / N[x];
+                mx = std::max(mx, g);
+                mn = std::min(mn, g);
             }
             lineMax[line] = mx;
             lineMin[line] = mn;
@@ -180,53 +189,67 @@ double estimateNoiseField(const Layout& L, const Field<WT>& src, const Field<WT>
     if (axes.empty())
         return 0.0;
 
-    // Where the product stencil is defined: interior along the used axes, all inputs finite.
-    std::vector<uchar> usable(n, 1);
+    // The product stencil of [1 -2 1] over the used axes, as offsets and weights.
+    std::vector<ptrdiff_t> offs(1, 0);
+    std::vector<double> wts(1, 1.0);
+    for (int a : axes)
     {
-        std::vector<uchar> tmp(n);
-        for (size_t i = 0; i < n; i++)
-            usable[i] = valid.empty() || valid.data[i] != 0;
-        for (int a : axes)
-        {
-            const ptrdiff_t s = L.step[a];
-            const int size = L.size[a];
-            for (size_t i = 0; i < n; i++)
+        std::vector<ptrdiff_t> o2;
+        std::vector<double> w2;
+        for (size_t t = 0; t < offs.size(); t++)
+            for (int d = -1; d <= 1; d++)
             {
-                const int pos = (int)((i / (size_t)s) % (size_t)size);
-                tmp[i] = pos > 0 && pos < size - 1 && usable[i - s] && usable[i] && usable[i + s];
+                o2.push_back(offs[t] + d * L.step[a]);
+                w2.push_back(wts[t] * (d == 0 ? -2.0 : 1.0));
             }
-            usable.swap(tmp);
-        }
+        offs.swap(o2);
+        wts.swap(w2);
     }
 
-    std::vector<float> absVals;
-    std::vector<WT> bufA(n), bufB(n);
-    for (int c = 0; c < C; c++)
-    {
-        std::copy(src.plane(c), src.plane(c) + n, bufA.begin());
-        for (int a : axes)
+    // A median needs no more than a few hundred thousand values: sample a regular sub-grid.
+    const double budget = 262144.0 / C;
+    const double q = (double)n / budget;
+    const int sx = q <= 1 ? 1 : std::max(1, std::min(W / 4, (int)std::lround(std::sqrt(q))));
+    const size_t sl = q <= 1 ? 1 : std::max<size_t>(1, (size_t)std::ceil(q / sx));
+    const size_t sampledLines = (lines + sl - 1) / sl;
+    const WT* v = valid.empty() ? nullptr : valid.data;
+    std::vector<std::vector<float> > perLine(sampledLines);
+    parallel_for_(Range(0, (int)sampledLines), [&](const Range& range) {
+        int coords[kMaxDims];
+        for (int li = range.start; li < range.end; li++)
         {
-            const ptrdiff_t s = L.step[a];
-            const int size = L.size[a];
-            parallel_for_(Range(0, (int)lines), [&](const Range& range) {
-                int coords[kMaxDims];
-                for (int line = range.start; line < range.end; line++)
+            const size_t line = (size_t)li * sl;
+            L.lineCoords(line, coords);
+            bool interior = true;
+            for (int a : axes)
+                if (a != D - 1)
+                    interior = interior && coords[a] > 0 && coords[a] < L.size[a] - 1;
+            if (!interior)
+                continue;
+            const bool innerUsed = axes.back() == D - 1;
+            std::vector<float>& out = perLine[li];
+            for (int x = innerUsed ? 1 : 0; x < (innerUsed ? W - 1 : W); x += sx)
+            {
+                const size_t i = line * W + x;
+                bool ok = true;
+                for (size_t t = 0; v && ok && t < offs.size(); t++)
+                    ok = v[i + offs[t]] != 0;
+                if (!ok)
+                    continue;
+                for (int c = 0; c < C; c++)
                 {
-                    L.lineCoords(line, coords);
-                    for (int x = 0; x < W; x++)
-                    {
-                        const size_t i = (size_t)line * W + x;
-                        const int pos = a == D - 1 ? x : coords[a];
-                        bufB[i] = (pos > 0 && pos < size - 1) ? bufA[i - s] - 2 * bufA[i] + bufA[i + s] : (WT)0;
-                    }
+                    const WT* I = src.plane(c);
+                    double acc = 0;
+                    for (size_t t = 0; t < offs.size(); t++)
+                        acc += wts[t] * I[i + offs[t]];
+                    out.push_back((float)std::abs(acc));
                 }
-            });
-            bufA.swap(bufB);
+            }
         }
-        for (size_t i = 0; i < n; i++)
-            if (usable[i])
-                absVals.push_back((float)std::abs(bufA[i]));
-    }
+    });
+    std::vector<float> absVals;
+    for (const std::vector<float>& p : perLine)
+        absVals.insert(absVals.end(), p.begin(), p.end());
     if (absVals.empty())
         return 0.0;
     const size_t mid = absVals.size() / 2;

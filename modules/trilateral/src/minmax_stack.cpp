@@ -57,7 +57,11 @@ template<typename WT, typename Visit>
 void buildStack(const Layout& L, const WT* field, const WT* valid, int top, int windowRadius, Visit visit)
 {
     const size_t n = L.total;
-    std::vector<WT> mnA(n), mxA(n), mnB(n), mxB(n);
+    AutoBuffer<WT> buffers(4 * n);
+    WT* mnA = buffers.data();
+    WT* mxA = mnA + n;
+    WT* mnB = mxA + n;
+    WT* mxB = mnB + n;
     const WT inf = std::numeric_limits<WT>::infinity();
     for (size_t i = 0; i < n; i++)
     {
@@ -65,18 +69,18 @@ void buildStack(const Layout& L, const WT* field, const WT* valid, int top, int 
         mnA[i] = ok ? field[i] : inf;     // missing samples are neutral for min and max
         mxA[i] = ok ? field[i] : -inf;
     }
-    if (!visit(0, mnA.data(), mxA.data()))
+    if (!visit(0, mnA, mxA))
         return;
     for (int level = 1; level <= top; level++)
     {
         const int d = stages::stackLevelRadius(level, windowRadius) - stages::stackLevelRadius(level - 1, windowRadius);
         for (int a = 0; a < L.ndims; a++)
         {
-            minMaxAlongAxis(L, a, d, mnA.data(), mxA.data(), mnB.data(), mxB.data());
-            mnA.swap(mnB);
-            mxA.swap(mxB);
+            minMaxAlongAxis(L, a, d, mnA, mxA, mnB, mxB);
+            std::swap(mnA, mnB);
+            std::swap(mxA, mxB);
         }
-        if (!visit(level, mnA.data(), mxA.data()))
+        if (!visit(level, mnA, mxA))
             return;
     }
 }
@@ -117,17 +121,27 @@ void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>&
         buildStack<WT>(L, G, v, top, windowRadius, [&](int level, const WT* mn, const WT* mx) {
             if (level == 0)
                 return true;
-            int alive = 0;
-            for (size_t i = 0; i < n; i++)
-            {
-                if (best[i] < level)
-                    continue;
-                if (mx[i] > G[i] + R || mn[i] < G[i] - R)   // Eq. 10 with "<=", per component
-                    best[i] = (uchar)(level - 1);
-                else
-                    alive = 1;
-            }
-            return alive != 0;      // no sample can pass a higher level
+            const int stripes = (int)std::min<size_t>(64, (n + 4095) / 4096);
+            std::vector<uchar> alive(stripes, 0);
+            parallel_for_(Range(0, stripes), [&](const Range& range) {
+                for (int s = range.start; s < range.end; s++)
+                {
+                    const size_t i0 = n * s / stripes, i1 = n * (s + 1) / stripes;
+                    uchar any = 0;
+                    for (size_t i = i0; i < i1; i++)
+                    {
+                        if (best[i] < level)
+                            continue;
+                        if (mx[i] > G[i] + R || mn[i] < G[i] - R)   // Eq. 10 with "<=", per component
+                            best[i] = (uchar)(level - 1);
+                        else
+                            any = 1;
+                    }
+                    alive[s] = any;
+                }
+            });
+            // When no sample passed this level, none can pass a higher one.
+            return std::find(alive.begin(), alive.end(), 1) != alive.end();
         });
     }
     radius.create(1, n);
