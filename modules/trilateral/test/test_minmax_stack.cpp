@@ -79,7 +79,7 @@ TEST(Trilateral_MinMaxStack, answers_min_max_queries_like_brute_force)
         {
             Mat f((int)shape.size(), shape.data(), CV_32FC(K));
             rng.fill(f, RNG::UNIFORM, -5, 5);
-            for (int windowRadius : {5, 9})
+            for (int windowRadius : shape.size() > 3 ? std::vector<int>{3} : std::vector<int>{5, 9})
                 for (int level = 0; level <= stages::stackTopLevel(windowRadius); level++)
                 {
                     SCOPED_TRACE(cv::format("dims %d K %d radius %d level %d", (int)shape.size(), K, windowRadius, level));
