@@ -25,7 +25,7 @@ TEST(Trilateral_Algorithm, free_function_and_class_agree)
     trilateralFilter(img, a, 3.0, 0.12, TRILATERAL_TUNING_PAPER);
     Ptr<TrilateralFilter> f = createTrilateralFilter(3.0, 0.12, TRILATERAL_TUNING_PAPER);
     f->filter(img, b);
-    EXPECT_EQ(norm(a, b, NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(a, b, NORM_INF), 0.0);
     EXPECT_EQ(f->getSigmaSpace(), 3.0);
     EXPECT_EQ(f->getBeta(), 0.12);
     EXPECT_EQ(f->getTuning(), (int)TRILATERAL_TUNING_PAPER);
@@ -94,7 +94,7 @@ TEST(Trilateral_Algorithm, overrides_replace_derived_values)
     // Level 0 leaves only the centre sample in every window: the output is the input.
     f->setMaxRegionLevel(0);
     f->filter(img, dst);
-    EXPECT_EQ(norm(img, dst, NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(img, dst, NORM_INF), 0.0);
 }
 
 TEST(Trilateral_Algorithm, write_read_round_trip)

@@ -87,8 +87,8 @@ TEST(Trilateral_MinMaxStack, answers_min_max_queries_like_brute_force)
                     stages::minMaxStackLevel(f, level, windowRadius, mn, mx);
                     bruteMinMax(f, stages::stackLevelRadius(level, windowRadius), bmn, bmx);
                     const int n = (int)(f.total() * K);
-                    EXPECT_EQ(norm(Mat(1, n, CV_32F, mn.data), Mat(1, n, CV_32F, bmn.data), NORM_INF), 0.0);
-                    EXPECT_EQ(norm(Mat(1, n, CV_32F, mx.data), Mat(1, n, CV_32F, bmx.data), NORM_INF), 0.0);
+                    EXPECT_EQ(cv::norm(Mat(1, n, CV_32F, mn.data), Mat(1, n, CV_32F, bmn.data), NORM_INF), 0.0);
+                    EXPECT_EQ(cv::norm(Mat(1, n, CV_32F, mx.data), Mat(1, n, CV_32F, bmx.data), NORM_INF), 0.0);
                 }
         }
 }

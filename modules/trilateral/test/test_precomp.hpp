@@ -16,7 +16,25 @@
 #include "opencv2/trilateral/stages.hpp"
 
 #include <cstdlib>
+#include <sstream>
 #include <string>
+
+#ifndef GTEST_SKIP
+// OpenCV 4.6 bundles a GoogleTest without GTEST_SKIP; its test macros skip a test that throws
+// cvtest::SkipTestException. Same use as GoogleTest's: GTEST_SKIP() << "reason";
+namespace opencv_test {
+struct SkipMessage
+{
+    std::ostringstream text;
+    template<typename T> SkipMessage& operator<<(const T& v) { text << v; return *this; }
+};
+struct SkipThrower
+{
+    void operator=(const SkipMessage& m) const { throw cvtest::SkipTestException(m.text.str()); }
+};
+} // namespace opencv_test
+#define GTEST_SKIP() ::opencv_test::SkipThrower() = ::opencv_test::SkipMessage()
+#endif
 
 namespace opencv_test {
 using namespace cv::trilateral;

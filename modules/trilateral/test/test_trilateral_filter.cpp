@@ -15,12 +15,12 @@ double maxAbsDiff(const Mat& a, const Mat& b)
     a.convertTo(da, CV_64F);
     b.convertTo(db, CV_64F);
     const int n = (int)(a.total() * a.channels());
-    return norm(Mat(1, n, CV_64F, da.data), Mat(1, n, CV_64F, db.data), NORM_INF);
+    return cv::norm(Mat(1, n, CV_64F, da.data), Mat(1, n, CV_64F, db.data), NORM_INF);
 }
 
 double rmse(const Mat& a, const Mat& b)
 {
-    return norm(a, b, NORM_L2) / std::sqrt((double)(a.total() * a.channels()));
+    return cv::norm(a, b, NORM_L2) / std::sqrt((double)(a.total() * a.channels()));
 }
 
 //! A linear function of the coordinates: v = offset + sum_a slope[a] * coord[a] (axis 0 outermost).
@@ -171,8 +171,8 @@ TEST(Trilateral_Filter, step_edge_stays_sharp)
     }
     EXPECT_LE(transition, 1);
     // Away from the step both sides are smoothed to their level.
-    EXPECT_LT(norm(tri.colRange(0, 98), NORM_INF), 0.02);
-    EXPECT_LT(norm(tri.colRange(102, 200) - 1.0, NORM_INF), 0.02);
+    EXPECT_LT(cv::norm(tri.colRange(0, 98), NORM_INF), 0.02);
+    EXPECT_LT(cv::norm(tri.colRange(102, 200) - 1.0, NORM_INF), 0.02);
     // And the noise is reduced on both sides.
     EXPECT_LT(rmse(tri, clean), 0.5 * rmse(noisy, clean));
 

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The whole test suite: the standalone build against Debian's OpenCV and its tests (CTest),
+# then the module inside OpenCV's own build (accuracy tests, a short perf pass, the Python test;
+# scripts/build_opencv_contrib.sh). Run scripts/install_deps.sh first on a new machine.
+#
+# Environment (optional): TRILATERAL_BUILD_DIR, the standalone build folder (default <repo>/build);
+# JOBS, parallel jobs (default: the number of CPUs); and those of build_opencv_contrib.sh.
+set -euo pipefail
+
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${TRILATERAL_BUILD_DIR:-$repo/build}
+jobs=${JOBS:-$(nproc)}
+
+echo "=== Standalone build in $build ($(date +%T))"
+cmake -S "$repo" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build" -j "$jobs"
+
+echo "=== Standalone tests ($(date +%T))"
+ctest --test-dir "$build" --output-on-failure -j "$jobs"
+
+JOBS=$jobs bash "$repo/scripts/build_opencv_contrib.sh"
+
+echo "=== The whole test suite passed ($(date +%T))"
