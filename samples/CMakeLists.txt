@@ -5,3 +5,4 @@ function(trilateral_add_sample name)
 endfunction()
 
 trilateral_add_sample(trilateral_filter)
+trilateral_add_sample(trilateral_tonemap)

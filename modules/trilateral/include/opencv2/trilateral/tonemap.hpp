@@ -1,0 +1,173 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_TRILATERAL_TONEMAP_HPP
+#define OPENCV_TRILATERAL_TONEMAP_HPP
+
+#include "opencv2/core.hpp"
+#include "opencv2/photo.hpp"
+
+namespace cv {
+namespace trilateral {
+
+//! @addtogroup trilateral_tonemap
+//! @{
+
+//! The edge-preserving filter that splits log luminance into base and detail.
+enum TonemapBaseFilter
+{
+    /** The trilateral filter @cite Choudhury2003 at reduced resolution, brought back to full
+    resolution through its tilted planes (see TonemapTrilateral). The default. */
+    TONEMAP_BASE_TRILATERAL = 0,
+    /** cv::bilateralFilter of the log luminance at full resolution, the base of @cite Durand2002 :
+    sigmaSpace as \f$\sigma_{space}\f$, sigmaRange as \f$\sigma_{color}\f$, OpenCV's window
+    (radius \f$1.5\,\sigma_{space}\f$). The rest of the pipeline is the same, which makes it the
+    baseline that isolates the filter. Its cost grows with \f$\sigma_{space}^2\f$ per pixel, and it
+    leaves halos beside high-contrast edges and illumination ramps. */
+    TONEMAP_BASE_BILATERAL = 1
+};
+
+/** @brief Base/detail contrast reduction with the trilateral filter (@cite Choudhury2003 §4.1,
+Fig. 3), in OpenCV's cv::Tonemap slot.
+
+The log luminance of the image is split into a base, the trilateral filter's piecewise-linear
+estimate of the illumination, and a detail layer (log luminance minus base) that holds texture
+and reflectance. The base is compressed to a target contrast, the detail is kept, and colour is
+restored from the input's colour ratios with a saturation exponent @cite Fattal2002 :
+\f[
+\ell = \log_{10}\frac{Y}{Y_{med}},\qquad
+\ell_c = k\,(B - B_{hi}) + (\ell - B),\qquad
+k = \min\!\left(1,\ \frac{contrast}{\ln 10\,(B_{hi} - B_{lo})}\right),
+\f]
+\f[
+C_{out} = \min\!\left(1,\ \left(\frac{C}{Y}\right)^{s} h\!\left(10^{\,\ell_c - w}\right)\right)^{1/\gamma},
+\f]
+with \f$Y\f$ the Rec. 709 luminance of the linear input (0.0722 B + 0.7152 G + 0.2126 R),
+\f$Y_{med}\f$ its median over the pixels of positive luminance, \f$B_{lo}\f$ and \f$B_{hi}\f$ the
+1st and 99th percentiles of the base, and \f$s\f$ the saturation. The base is never expanded
+(\f$k \le 1\f$). Exposure: \f$w\f$ puts the median of \f$\ell_c\f$ at mid grey (0.18), unless
+more than 3% of the pixels would then be brighter than white, in which case the 97th percentile
+of \f$\ell_c\f$ is white; the shoulder \f$h(y) = y\f$ for \f$y \le 0.6\f$ and
+\f$1 - 0.4\,e^{-(y - 0.6)/0.4}\f$ above rolls highlights off towards white instead of
+clipping them (it continues the identity with slope 1).
+
+**Ranges in log-luminance units.** The rules of @cite Choudhury2003 §3.3 tie the detail range
+to the gradient range, \f$\sigma_s = \sigma_{s\theta}\f$; on log luminance they give a few
+hundredths of a decade, below the contrast of ordinary texture, so texture would stay in the base
+and be compressed with the illumination. Here \f$\sigma_s\f$ is set in decades of luminance
+(sigmaRange, default 0.4 as in @cite Durand2002): steps larger than it (illumination edges) go to
+the base, smaller variation (texture) to the detail. The gradient range and the region threshold,
+in log10 units per sample of the filtered (reduced) image, are
+\f$\sigma_{s\theta} = R = \max(\beta\,(\max G_{avg} - \min G_{avg}),\ 3\sigma_s/\sigma_c)\f$,
+with \f$\sigma_c\f$ in the same samples: Eq. 11, bounded below by the gradient change that
+texture of contrast \f$\sigma_s\f$ makes between neighbouring samples (\f$\sigma_c\f$ spans
+about 3 of them), so that the tilt and the region follow the illumination's ramps and not the
+texture. At the default \f$\beta\f$ the bound is the larger term on most photographs; Eq. 11's
+term takes over in scenes crowded with strong edges (foliage against the sky).
+
+**Reduced resolution.** The filter costs the area of its window per pixel, and a base needs a
+window of a few percent of the image. As @cite Durand2002 proposed, the base is computed on a
+reduced image, here reduced by the integer factor \f$f = \mathrm{round}(\sigma_{c\theta}/3)\f$
+so that \f$\sigma_{c\theta}\f$ spans about 3 samples. Each sample is the mean of the log
+luminance of its \f$f \times f\f$ cell over the values within \f$\sigma_s\f$ of the cell's
+median, so that no sample mixes the two sides of an edge. The trilateral filter's result is brought
+back to full resolution through its own model: every reduced sample j contributes its tilted
+plane \f$P_j(x) = B_j + g_j\cdot(x - x_j)\f$, evaluated at the pixel x and weighted by a cubic
+B-spline of the distance (the 4 x 4 nearest samples) and by
+\f$\exp(-(\ell(x) - P_j(x))^2 / 2\sigma_s^2)\f$, in the manner of joint bilateral upsampling
+@cite Kopf2007 ; the pixel's own value takes part with the weight of the centre tap of the
+full-resolution filter, \f$1/(2\pi\sigma_{c\theta}^2)\f$, so that a pixel unlike every nearby
+plane stays its own base. The tilt \f$g_j\f$ is \f$G_\theta\f$ limited along each axis by the
+\f$G_\theta\f$ of the two neighbours (minmod): next to a step the forward difference holds the
+step, and such a plane would reach across the edge. Ramps are therefore reproduced exactly, and an
+edge of the base falls where the pixels change, so the upsampling adds no halo. With
+\f$f = 1\f$ (\f$\sigma_{c\theta}\f$ below 4.5 pixels) the filter runs at full resolution.
+
+**Input.** CV_32FC3 linear BGR as for the other cv::Tonemap classes; CV_32FC1 (luminance only)
+and CV_32FC4 (BGRA, alpha ignored) are accepted too. The output is CV_32FC3 in [0, 1] (three
+equal channels for a one-channel input). Real HDR files are not clean; each case has a defined
+result:
+- negative values (lossy EXR) and NaN count as 0, +Inf as the largest finite value of the image
+  (-Inf is negative);
+- multiplying the input by a positive constant does not change the output (luminance is taken
+  relative to its median; for powers of two the result is bit-exact);
+- luminance below \f$10^{-8}\f$ of the median is raised to it before the logarithm, and a pixel
+  whose channels are all 0 is black;
+- an image without a pixel of positive luminance gives a black output.
+*/
+class CV_EXPORTS_W TonemapTrilateral : public Tonemap
+{
+public:
+    /** @brief Target contrast of the compressed base, as the natural logarithm of the ratio of its
+    99th to its 1st percentile (the unit of cv::xphoto::TonemapDurand's contrast); > 0. The default
+    4 is about 55:1. */
+    CV_WRAP virtual float getContrast() const = 0;
+    /** @copybrief getContrast @see getContrast */
+    CV_WRAP virtual void setContrast(float contrast) = 0;
+
+    /** @brief Saturation: the exponent of the colour ratios C/Y (1 keeps the input's ratios,
+    0 gives grey); >= 0. The default 0.7 offsets the look of exaggerated colour that compressing
+    luminance while keeping the ratios gives. */
+    CV_WRAP virtual float getSaturation() const = 0;
+    /** @copybrief getSaturation @see getSaturation */
+    CV_WRAP virtual void setSaturation(float saturation) = 0;
+
+    /** @brief \f$\sigma_{c\theta}\f$ of the base filter in pixels of the input; 0 (default) adapts it
+    to the image: 2% of its larger side, at least 1 pixel (@cite Durand2002 's choice). */
+    CV_WRAP virtual float getSigmaSpace() const = 0;
+    /** @copybrief getSigmaSpace @see getSigmaSpace */
+    CV_WRAP virtual void setSigmaSpace(float sigmaSpace) = 0;
+
+    /** @brief \f$\beta\f$ of @cite Choudhury2003 Eq. 11, in (0, 1]: the gradient range
+    \f$\sigma_{s\theta}\f$ and the region threshold \f$R\f$ of the trilateral base are at least
+    \f$\beta\f$ times the spread of the averaged gradient magnitude (see TonemapTrilateral). */
+    CV_WRAP virtual float getBeta() const = 0;
+    /** @copybrief getBeta @see getBeta */
+    CV_WRAP virtual void setBeta(float beta) = 0;
+
+    /** @brief \f$\sigma_s\f$, the range of the base filter in decades of luminance (log10 units);
+    > 0. Contrast steps larger than this go to the base. For TONEMAP_BASE_BILATERAL it is
+    cv::bilateralFilter's sigmaColor. */
+    CV_WRAP virtual float getSigmaRange() const = 0;
+    /** @copybrief getSigmaRange @see getSigmaRange */
+    CV_WRAP virtual void setSigmaRange(float sigmaRange) = 0;
+
+    /** @brief One of TonemapBaseFilter. */
+    CV_WRAP virtual int getBaseFilter() const = 0;
+    /** @copybrief getBaseFilter @see getBaseFilter */
+    CV_WRAP virtual void setBaseFilter(int baseFilter) = 0;
+
+    /** @brief The base layer B of the last call of process(): CV_32FC1 of the image's size, in
+    log10 units of the input's luminance (so a constant factor on the input shifts it by its
+    log10). Empty before the first call. */
+    CV_WRAP virtual void getBaseLayer(OutputArray base) const = 0;
+
+    /** @brief \f$\sigma_{c\theta}\f$ in pixels used by the last call (the adapted value when
+    sigmaSpace is 0); 0 before the first call. */
+    CV_WRAP virtual float getUsedSigmaSpace() const = 0;
+
+    /** @brief Wall-clock time of each stage of the last call of process(), in milliseconds, with
+    the stages' names (luminance, base filter, upsampling when the base was reduced, compression
+    with colour and gamma). */
+    CV_WRAP virtual void getStageTimes(CV_OUT std::vector<String>& names,
+                                       CV_OUT std::vector<double>& milliseconds) const = 0;
+};
+
+/** @brief Creates a TonemapTrilateral.
+
+@param gamma gamma of the output, > 0; the default 2.2 suits most displays (see cv::createTonemap).
+@param contrast target contrast of the base, natural log of a ratio (see TonemapTrilateral::getContrast), > 0.
+@param saturation exponent of the colour ratios, >= 0.
+@param sigmaSpace \f$\sigma_{c\theta}\f$ in pixels, >= 0; 0 adapts it to the image.
+@param beta \f$\beta\f$ of Eq. 11, in (0, 1].
+*/
+CV_EXPORTS_W Ptr<TonemapTrilateral> createTonemapTrilateral(float gamma = 2.2f, float contrast = 4.0f,
+                                                            float saturation = 0.7f, float sigmaSpace = 0.0f,
+                                                            float beta = 0.15f);
+
+//! @}
+
+}} // namespace cv::trilateral
+
+#endif

@@ -1,0 +1,399 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Tone maps a high dynamic range image with cv::trilateral::TonemapTrilateral, and compares it with
+// the tone mappers of OpenCV's photo module and a Durand-Dorsey bilateral baseline.
+//
+//   trilateral_tonemap INPUT OUTPUT [--gamma=G] [--contrast=C] [--saturation=S] [--sigma=S]
+//   trilateral_tonemap --exposures=LIST OUTPUT ...
+//   trilateral_tonemap INPUT OUTPUT --compare=FILE [--panels=...] [--crop=X,Y,W,H]
+//   trilateral_tonemap INPUT --bench
+
+#include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/core/utils/filesystem.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
+#include <opencv2/trilateral.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* keys =
+    "{@input     |        | HDR image (.hdr, .exr, or anything cv::imread reads as float); omit with --exposures}"
+    "{@output    |        | tone-mapped image: 8-bit for .png/.jpg/..., float for .exr/.hdr/.tif}"
+    "{exposures  |        | text file of bracketed photos, one 'IMAGE SECONDS' per line (SECONDS may be a fraction"
+    " such as 1/64; '#' starts a comment; names are relative to the file, and a missing IMAGE is looked for with"
+    " the extensions .png, .jpg, .tif); merged with CalibrateDebevec + MergeDebevec}"
+    "{method     | trilateral | tone mapper for OUTPUT: trilateral, bilateral (Durand-Dorsey baseline), drago,"
+    " reinhard, mantiuk or linear (OpenCV's createTonemap)}"
+    "{gamma      | 2.2    | output gamma (all methods)}"
+    "{contrast   | 4      | target contrast of the base, natural log of a ratio (trilateral, bilateral)}"
+    "{saturation | 0.7    | saturation, exponent of the colour ratios (trilateral, bilateral)}"
+    "{sigma      | 0      | spatial sigma of the base filter in pixels; 0: 2% of the larger image side}"
+    "{beta       | 0.15   | beta of Eq. 11 of the trilateral filter, in (0, 1]}"
+    "{range      | 0.4    | range sigma of the base filter in log10 units (trilateral, bilateral)}"
+    "{compare    |        | also write a labelled side-by-side picture of the methods in --panels to this file}"
+    "{panels     | trilateral,bilateral,drago,reinhard,mantiuk,linear | methods shown by --compare}"
+    "{width      | 512    | width of one --compare panel in pixels (0: the image's width)}"
+    "{crop       |        | X,Y,W,H: --compare shows this rectangle of the image only}"
+    "{bench      |        | print the stage times of the trilateral tone mapper beside the methods in --baselines}"
+    "{baselines  | bilateral,reinhard,drago,mantiuk | methods timed by --bench beside the trilateral one}"
+    "{repeat     | 5      | timing runs for --bench (the median is printed)}"
+    "{help h     |        | show this help}";
+
+struct Settings
+{
+    float gamma, contrast, saturation, sigma, beta, range;
+};
+
+std::string lowerExtension(const std::string& path)
+{
+    const size_t dot = path.find_last_of('.');
+    std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
+    for (char& c : ext)
+        c = (char)std::tolower((unsigned char)c);
+    return ext;
+}
+
+bool formatHoldsFloat(const std::string& path)
+{
+    const std::string e = lowerExtension(path);
+    return e == "exr" || e == "hdr" || e == "pic" || e == "tif" || e == "tiff" || e == "pfm";
+}
+
+std::vector<std::string> split(const std::string& s, char sep)
+{
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, sep))
+        if (!item.empty())
+            out.push_back(item);
+    return out;
+}
+
+double parseSeconds(const std::string& s)
+{
+    const size_t slash = s.find('/');
+    char* end = nullptr;
+    double v;
+    if (slash == std::string::npos)
+        v = std::strtod(s.c_str(), &end);
+    else
+    {
+        const double num = std::strtod(s.substr(0, slash).c_str(), nullptr);
+        const double den = std::strtod(s.substr(slash + 1).c_str(), &end);
+        v = num / den;
+    }
+    if (!(v > 0) || !std::isfinite(v))
+        throw std::runtime_error("bad exposure time '" + s + "'");
+    return v;
+}
+
+//! Reads a bracketed set and merges it into linear radiance.
+cv::Mat mergeExposures(const std::string& listPath)
+{
+    std::ifstream in(listPath);
+    if (!in)
+        throw std::runtime_error("cannot read " + listPath);
+    const std::string dir = listPath.find_last_of('/') == std::string::npos
+        ? std::string(".") : listPath.substr(0, listPath.find_last_of('/'));
+    std::vector<cv::Mat> images;
+    std::vector<float> times;
+    std::string line;
+    while (std::getline(in, line))
+    {
+        line = line.substr(0, line.find('#'));
+        std::stringstream ss(line);
+        std::string name, seconds;
+        if (!(ss >> name >> seconds))
+            continue;
+        std::string path = dir + "/" + name;
+        if (!cv::utils::fs::exists(path))
+        {
+            const std::string stem = path.substr(0, path.find_last_of('.'));
+            for (const char* ext : { ".png", ".jpg", ".tif" })
+                if (cv::utils::fs::exists(stem + ext))
+                {
+                    path = stem + ext;
+                    break;
+                }
+        }
+        cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+        if (img.empty())
+            throw std::runtime_error("cannot read " + path + " (listed in " + listPath + ")");
+        images.push_back(img);
+        times.push_back((float)parseSeconds(seconds));
+    }
+    if (images.size() < 2)
+        throw std::runtime_error(listPath + " lists fewer than two exposures");
+    cv::Mat response, hdr;
+    cv::createCalibrateDebevec()->process(images, response, times);
+    cv::createMergeDebevec()->process(images, hdr, times, response);
+    return hdr;
+}
+
+//! Linear BGR for OpenCV's tone mappers, which take CV_32FC3 and no negative or NaN values.
+cv::Mat cleanBgr(const cv::Mat& src)
+{
+    cv::Mat bgr;
+    if (src.channels() == 1)
+        cv::cvtColor(src, bgr, cv::COLOR_GRAY2BGR);
+    else if (src.channels() == 4)
+        cv::cvtColor(src, bgr, cv::COLOR_BGRA2BGR);
+    else
+        bgr = src.clone();
+    cv::patchNaNs(bgr, 0);
+    cv::max(bgr, 0, bgr);
+    return bgr;
+}
+
+cv::Ptr<cv::Tonemap> createMethod(const std::string& method, const Settings& s)
+{
+    using namespace cv::trilateral;
+    if (method == "trilateral" || method == "bilateral")
+    {
+        cv::Ptr<TonemapTrilateral> t = createTonemapTrilateral(s.gamma, s.contrast, s.saturation, s.sigma, s.beta);
+        t->setSigmaRange(s.range);
+        t->setBaseFilter(method == "trilateral" ? TONEMAP_BASE_TRILATERAL : TONEMAP_BASE_BILATERAL);
+        return t;
+    }
+    if (method == "drago")
+        return cv::createTonemapDrago(s.gamma);
+    if (method == "reinhard")
+        return cv::createTonemapReinhard(s.gamma);
+    if (method == "mantiuk")
+        return cv::createTonemapMantiuk(s.gamma);
+    if (method == "linear")
+        return cv::createTonemap(s.gamma);
+    throw std::runtime_error("unknown method '" + method + "'");
+}
+
+std::string label(const std::string& method)
+{
+    if (method == "trilateral")
+        return "Trilateral (this module)";
+    if (method == "bilateral")
+        return "Bilateral (Durand-Dorsey)";
+    if (method == "drago")
+        return "OpenCV Drago";
+    if (method == "reinhard")
+        return "OpenCV Reinhard";
+    if (method == "mantiuk")
+        return "OpenCV Mantiuk";
+    return "OpenCV linear Tonemap";
+}
+
+cv::Mat tonemap(const std::string& method, const Settings& s, const cv::Mat& hdr)
+{
+    cv::Mat out;
+    const bool ours = method == "trilateral" || method == "bilateral";
+    createMethod(method, s)->process(ours ? hdr : cleanBgr(hdr), out);
+    return out;
+}
+
+cv::Mat to8U(const cv::Mat& ldr)
+{
+    cv::Mat out;
+    ldr.convertTo(out, CV_8U, 255.0);
+    return out;
+}
+
+void writeComparison(const std::string& path, const cv::Mat& hdr, const Settings& s,
+                     const std::vector<std::string>& panels, int width, const cv::Rect& crop)
+{
+    std::vector<cv::Mat> tiles;
+    for (const std::string& m : panels)
+    {
+        cv::Mat t = to8U(tonemap(m, s, hdr));
+        if (crop.area() > 0)
+            t = t(crop & cv::Rect(0, 0, t.cols, t.rows)).clone();
+        const int w = width > 0 ? width : t.cols;
+        // Crops are enlarged without smoothing so that halos stay visible.
+        cv::resize(t, t, cv::Size(w, std::max(1, cvRound((double)t.rows * w / t.cols))), 0, 0,
+                   w > t.cols ? cv::INTER_NEAREST : cv::INTER_AREA);
+        const int bar = 28;
+        cv::Mat tile(t.rows + bar, t.cols, CV_8UC3, cv::Scalar::all(255));
+        t.copyTo(tile(cv::Rect(0, bar, t.cols, t.rows)));
+        cv::putText(tile, label(m), cv::Point(6, bar - 8), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar::all(0), 1,
+                    cv::LINE_AA);
+        tiles.push_back(tile);
+    }
+    const int columns = std::min<int>(3, (int)tiles.size());
+    std::vector<cv::Mat> rows;
+    for (size_t i = 0; i < tiles.size(); i += columns)
+    {
+        std::vector<cv::Mat> row(tiles.begin() + i, tiles.begin() + std::min(tiles.size(), i + columns));
+        while ((int)row.size() < columns)
+            row.push_back(cv::Mat(tiles[0].size(), CV_8UC3, cv::Scalar::all(255)));
+        cv::Mat r;
+        cv::hconcat(row, r);
+        rows.push_back(r);
+    }
+    cv::Mat picture;
+    cv::vconcat(rows, picture);
+    if (!cv::imwrite(path, picture))
+        throw std::runtime_error("cannot write " + path);
+}
+
+double medianMs(std::vector<double> t)
+{
+    std::sort(t.begin(), t.end());
+    return t[t.size() / 2];
+}
+
+void bench(const cv::Mat& hdr, const Settings& s, int repeat, const std::vector<std::string>& baselines)
+{
+    const double mp = hdr.total() / 1e6;
+    cv::Ptr<cv::trilateral::TonemapTrilateral> tri =
+        createMethod("trilateral", s).dynamicCast<cv::trilateral::TonemapTrilateral>();
+    cv::Mat out;
+    std::vector<std::vector<double>> stages;
+    std::vector<cv::String> names;
+    std::vector<double> total;
+    for (int i = 0; i < repeat; i++)
+    {
+        const int64 t0 = cv::getTickCount();
+        tri->process(hdr, out);
+        total.push_back((cv::getTickCount() - t0) * 1000.0 / cv::getTickFrequency());
+        std::vector<double> ms;
+        tri->getStageTimes(names, ms);
+        stages.resize(ms.size());
+        for (size_t k = 0; k < ms.size(); k++)
+            stages[k].push_back(ms[k]);
+    }
+    const double tri_ms = medianMs(total);
+    std::cout << "bench: " << hdr.cols << "x" << hdr.rows << " (" << mp << " MP), " << cv::getNumThreads()
+              << " threads, median of " << repeat << " runs, sigmaSpace " << tri->getUsedSigmaSpace() << " px\n";
+    for (size_t k = 0; k < names.size(); k++)
+        std::cout << "  " << names[k] << ": " << medianMs(stages[k]) << " ms\n";
+    std::cout << "  trilateral total: " << tri_ms << " ms (" << tri_ms / 1000.0 / mp << " s/MP)\n";
+    const cv::Mat clean = cleanBgr(hdr);
+    for (const std::string& m : baselines)
+    {
+        cv::Ptr<cv::Tonemap> t = createMethod(m, s);
+        const bool ours = m == "bilateral" || m == "trilateral";
+        const cv::Mat& in = ours ? hdr : clean;
+        std::vector<double> ms;
+        // The bilateral baseline takes seconds per megapixel: one run.
+        for (int i = 0; i < (m == "bilateral" ? 1 : repeat); i++)
+        {
+            const int64 t0 = cv::getTickCount();
+            t->process(in, out);
+            ms.push_back((cv::getTickCount() - t0) * 1000.0 / cv::getTickFrequency());
+        }
+        const double med = medianMs(ms);
+        std::cout << "  " << label(m) << ": " << med << " ms (" << med / 1000.0 / mp << " s/MP), trilateral / this = "
+                  << tri_ms / med << "\n";
+    }
+}
+
+int run(int argc, char** argv)
+{
+    cv::CommandLineParser parser(argc, argv, keys);
+    parser.about("Tone mapping with the trilateral filter (Choudhury & Tumblin 2003, Sec. 4.1).");
+    if (parser.has("help"))
+    {
+        parser.printMessage();
+        return 0;
+    }
+    const std::string exposures = parser.get<std::string>("exposures");
+    std::string input = parser.get<std::string>("@input");
+    std::string output = parser.get<std::string>("@output");
+    if (!exposures.empty() && output.empty())
+        std::swap(input, output);   // with --exposures the one positional argument is OUTPUT
+    const std::string method = parser.get<std::string>("method");
+    Settings s;
+    s.gamma = parser.get<float>("gamma");
+    s.contrast = parser.get<float>("contrast");
+    s.saturation = parser.get<float>("saturation");
+    s.sigma = parser.get<float>("sigma");
+    s.beta = parser.get<float>("beta");
+    s.range = parser.get<float>("range");
+    const std::string compare = parser.get<std::string>("compare");
+    const std::vector<std::string> panels = split(parser.get<std::string>("panels"), ',');
+    const int width = parser.get<int>("width");
+    const std::string cropArg = parser.get<std::string>("crop");
+    const bool doBench = parser.has("bench");
+    const int repeat = std::max(1, parser.get<int>("repeat"));
+    const std::vector<std::string> baselines = split(parser.get<std::string>("baselines"), ',');
+    if (!parser.check())
+    {
+        parser.printErrors();
+        return 2;
+    }
+    if ((input.empty() == exposures.empty()) || (output.empty() && compare.empty() && !doBench))
+    {
+        parser.printMessage();
+        return 2;
+    }
+    cv::Rect crop;
+    if (!cropArg.empty())
+    {
+        const std::vector<std::string> v = split(cropArg, ',');
+        if (v.size() != 4)
+        {
+            std::cerr << "--crop needs X,Y,W,H\n";
+            return 2;
+        }
+        crop = cv::Rect(std::stoi(v[0]), std::stoi(v[1]), std::stoi(v[2]), std::stoi(v[3]));
+    }
+
+    cv::Mat hdr;
+    if (!exposures.empty())
+        hdr = mergeExposures(exposures);
+    else
+        hdr = cv::imread(input, cv::IMREAD_UNCHANGED);
+    if (hdr.empty())
+    {
+        std::cerr << "cannot read " << (exposures.empty() ? input : exposures) << "\n";
+        return 1;
+    }
+    if (hdr.depth() != CV_32F)
+    {
+        std::cerr << (exposures.empty() ? input : exposures) << " is not a floating-point (HDR) image\n";
+        return 2;
+    }
+
+    if (!output.empty())
+    {
+        const cv::Mat ldr = tonemap(method, s, hdr);
+        if (!cv::imwrite(output, formatHoldsFloat(output) ? ldr : to8U(ldr)))
+        {
+            std::cerr << "cannot write " << output << "\n";
+            return 1;
+        }
+    }
+    if (!compare.empty())
+        writeComparison(compare, hdr, s, panels, width, crop);
+    if (doBench)
+        bench(hdr, s, repeat, baselines);
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    // Debian's OpenCV reads OpenEXR only when asked to.
+    setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0);
+    try
+    {
+        return run(argc, argv);
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "error: " << e.what() << "\n";
+        return 1;
+    }
+}
