@@ -107,27 +107,40 @@ step "Accuracy tests"
 
 step "Perf pass: $perf_filter, $perf_threads threads, at most $perf_samples samples"
 perf_xml=$build/perf_trilateral.xml
-rm -f "$perf_xml"
+rm -f "$perf_xml" "$perf_xml.tonemap"
 "$build/bin/opencv_perf_trilateral" --perf_threads="$perf_threads" --perf_force_samples="$perf_samples" \
     --gtest_filter='*TrilateralVsBilateral*' --gtest_param_filter="$perf_filter" \
     --gtest_output="xml:$perf_xml"
-# The figure to quote: trilateral over bilateral, both medians from this one process.
-"$python" - "$perf_xml" <<'EOF'
+# Tone mapping of 1 MP: the trilateral tone mapper, the Durand-Dorsey bilateral baseline and
+# OpenCV's Reinhard; the baseline takes seconds per run, so three samples.
+"$build/bin/opencv_perf_trilateral" --perf_threads="$perf_threads" --perf_force_samples=3 \
+    --gtest_filter='*Tonemap1MP*' --gtest_output="xml:$perf_xml.tonemap"
+# The figures to quote: ratios of medians measured in this one process.
+"$python" - "$perf_xml" "$perf_xml.tonemap" <<'EOF'
 import sys, xml.etree.ElementTree as ET
-rows = {}
-for case in ET.parse(sys.argv[1]).iter('testcase'):
-    name, param = case.get('name').split('/')[0], case.get('value_param')
-    stats = {p.get('name'): p.get('value') for p in case.iter('property')}
-    if 'median' in stats and name in ('trilateralFilter', 'bilateralFilter'):
-        ms = 1e3 * float(stats['median']) / float(stats['frequency'])
-        rows.setdefault(param, {})[name] = ms
-pairs = sorted((param, t) for param, t in rows.items() if len(t) == 2)
-if not pairs:
+def medians(path):
+    out = {}
+    for case in ET.parse(path).iter('testcase'):
+        stats = {p.get('name'): p.get('value') for p in case.iter('property')}
+        if 'median' in stats:
+            out[(case.get('name').split('/')[0], case.get('value_param'))] = \
+                1e3 * float(stats['median']) / float(stats['frequency'])
+    return out
+filters = medians(sys.argv[1])
+params = sorted({p for (n, p) in filters
+                 if ('trilateralFilter', p) in filters and ('bilateralFilter', p) in filters})
+if not params:
     sys.exit('no trilateralFilter/bilateralFilter pair in ' + sys.argv[1])
 print('%-26s %14s %14s %8s' % ('size, type, sigma', 'trilateral ms', 'bilateral ms', 'ratio'))
-for param, t in pairs:
-    tri, bil = t['trilateralFilter'], t['bilateralFilter']
-    print('%-26s %14.1f %14.1f %8.2f' % (param, tri, bil, tri / bil))
+for p in params:
+    tri, bil = filters[('trilateralFilter', p)], filters[('bilateralFilter', p)]
+    print('%-26s %14.1f %14.1f %8.2f' % (p, tri, bil, tri / bil))
+tone = {p: ms for (n, p), ms in medians(sys.argv[2]).items()}
+if 'TONEMAP_TRILATERAL' not in tone:
+    sys.exit('no tone-mapping perf result in ' + sys.argv[2])
+print('\n1 MP CV_32FC3 tone mapping: ms, and trilateral / method')
+for p, ms in sorted(tone.items()):
+    print('%-28s %10.1f %8.2f' % (p, ms, tone['TONEMAP_TRILATERAL'] / ms))
 EOF
 
 step "Python test (cv2.trilateral)"
@@ -138,7 +151,7 @@ log=$build/python_test_trilateral.log
 # test.py reads opencv_python_tests.cfg from the current folder; the loader puts this build's
 # cv2 before any installed one.
 (cd "$build" &&
-    PYTHONPATH="$build/python_loader${PYTHONPATH:+:$PYTHONPATH}" OPENCV_PYTEST_FILTER=test_trilateral \
+    PYTHONPATH="$build/python_loader${PYTHONPATH:+:$PYTHONPATH}" OPENCV_PYTEST_FILTER='test_trilateral*' \
     "$python" "$src/modules/python/test/test.py" --repo "$src" -v) 2>&1 | tee "$log"
 grep -Eq '^Ran [1-9][0-9]* tests?' "$log" || die "the Python test did not run"
 

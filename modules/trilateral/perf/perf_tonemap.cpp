@@ -58,7 +58,7 @@ PERF_TEST_P(Tonemap1MP, process, TonemapMethods::all())
     const int method = GetParam();
     const Mat hdr = hdrScene(Size(1024, 1024));
     Ptr<Tonemap> t = createMethod(method);
-    Mat ldr;
+    Mat ldr(hdr.size(), CV_32FC3);   // the perf framework wants its outputs allocated
 
     declare.in(hdr).out(ldr).time(method == TONEMAP_BILATERAL_BASELINE ? 60 : 20);
 
