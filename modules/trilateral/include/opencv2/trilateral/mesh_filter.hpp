@@ -1,0 +1,351 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+#ifndef OPENCV_TRILATERAL_MESH_FILTER_HPP
+#define OPENCV_TRILATERAL_MESH_FILTER_HPP
+
+#include "opencv2/core.hpp"
+#include "opencv2/trilateral/trilateral_filter.hpp"
+
+namespace cv {
+namespace trilateral {
+
+//! @addtogroup trilateral_mesh
+//! @{
+
+/** @brief The two pipelines of TrilateralMeshFilter: how normals are filtered and vertices moved. */
+enum TrilateralMeshSolver
+{
+    /** TRILATERAL_MESH_SOLVER_CERES in builds with the Ceres solver, otherwise
+    TRILATERAL_MESH_SOLVER_CLOSED_FORM; TrilateralMeshParams::solver tells which ran. The default:
+    on the evaluation pairs the Ceres pipeline's mean normal error is 5.1 degrees, the closed
+    form's 8.6 (see the module's documentation for the table). */
+    TRILATERAL_MESH_SOLVER_AUTO = -1,
+    /** The paper's pipeline @cite Choudhury2003 §4.2: trilateral filtering of vertex normals and the
+    closed-form trilateral vertex filter (Eqs. 17-19). Fast; it blunts sharp creases (see
+    trilateralMeshFilter). */
+    TRILATERAL_MESH_SOLVER_CLOSED_FORM = 0,
+    /** The normal filter of §4.2.1 centred at every face, then the vertex positions fitted to the
+    filtered face normals by sparse least squares, solved with Ceres @cite CeresSolver: every edge
+    \f$(i, j)\f$ of a face \f$f\f$ should be orthogonal to its filtered normal \f$n_f\f$ (the
+    energy of @cite Sun2007), and every vertex stays near its input position \f$a_v\f$:
+    \f[\sum_f \sum_{(i,j) \in f} \big(n_f \cdot (x_i - x_j)\big)^2
+       + \sum_v w_n \big((x_v - a_v) \cdot m_v\big)^2 + w_t \big|(x_v - a_v) - ((x_v - a_v) \cdot m_v)\, m_v\big|^2\f]
+    with \f$m_v\f$ the area-weighted mean of the filtered normals around v, lengths in mean edge
+    lengths, \f$w_n\f$ = fitNormalWeight (0.3) and \f$w_t\f$ = fitTangentWeight (1): vertices move
+    freely along their normal, less across it, so that triangles keep their shape. The problem is
+    linear; it is solved by conjugate gradients (CGNR), warm-started from the previous positions.
+    A robust (Cauchy) loss on the edge terms was tried and not kept: it did not lower the error
+    on the evaluation pairs (5.1 to 5.5 degrees with it, 5.1 without). Keeps sharp creases. */
+    TRILATERAL_MESH_SOLVER_CERES = 1
+};
+
+/** @brief The parameters of the trilateral mesh filter, as derived for one mesh.
+
+Lengths are in the units of the vertex coordinates; normal differences are Euclidean norms of
+differences of unit vectors (2 sin(angle/2)). TrilateralMeshFilter::getUsedParams returns the
+values of the first iteration; cv::trilateral::stages::deriveMeshParams computes them.
+
+**Derivation** (§3.3 "the same rules", with normals in place of gradients; \f$\ell\f$ is the mean
+edge length of the input):
+- \f$\sigma_c = \sigma_{c\theta}\f$ = sigmaSpace, by default \f$1.5\,\ell\f$; windowRadius \f$= 2\sigma_c\f$
+  (the Gaussians are truncated there; \f$3\sigma_c\f$ did not lower the mean error on the
+  evaluation pairs, 8.8 and 5.2 degrees instead of 8.6 and 5.1, at more than twice the cost).
+- \f$\sigma_{s\theta} = \beta\f$ normalSpread (Eq. 11). normalSpread stands for
+  \f$\max G_{avg} - \min G_{avg}\f$ with vectors: the vertex normals are averaged over the vertices
+  within \f$\sigma_{c\theta}\f$ of each vertex, and normalSpread is twice the largest distance of
+  such an average from their mean (between one and two times the diameter of the set, and
+  unchanged by a rotation of the mesh). It is about 2 for a closed surface, so
+  \f$\sigma_{s\theta} \approx 0.3\f$, and small for a noisy plane.
+- \f$R = \sigma_{sN} = \sigma_{s\theta}\f$ (regionThreshold, sigmaNormalRange) and
+  \f$\sigma_{sV} = \sigma_{s\theta}\,\ell\f$ (sigmaDistance: §3.3 equates a gradient with a detail at
+  one sample spacing; \f$\ell\f$ is the mesh's).
+- With TRILATERAL_TUNING_NOISE_AWARE (the default) the normal parameters are at least
+  \f$2\hat\nu\f$ and sigmaDistance at least \f$2\hat d\f$, with \f$\hat\nu\f$ (normalNoise) the median
+  of \f$|n_f - n_g|\f$ over the edges between two faces and \f$\hat d\f$ (distanceNoise) the median
+  distance of a vertex to the plane through the mean of its neighbours. Both are re-estimated at
+  every iteration, so the filter becomes more selective as the mesh gets smoother. Without the
+  floors, noise of the order of \f$\sigma_{s\theta}\f$ is kept as if it were detail (the same
+  weakness as in TRILATERAL_TUNING_PAPER for signals).
+- iterations: 2 for the closed form (1, 2, 3 passes: 13.5, 8.6, 8.9 degrees mean error on the
+  evaluation pairs), 8 for the Ceres pipeline (4, 8, 12: 5.4, 5.1, 5.2 degrees);
+  fitNormalWeight 0.3, fitTangentWeight 1.
+*/
+struct CV_EXPORTS_W_SIMPLE TrilateralMeshParams
+{
+    CV_WRAP TrilateralMeshParams();
+
+    //! \f$\sigma_c = \sigma_{c\theta}\f$: standard deviation of the domain Gaussians (3-D distance).
+    CV_PROP_RW double sigmaSpace;
+    //! Neighbours farther than this from the centre take no part (\f$2\sigma_c\f$).
+    CV_PROP_RW double windowRadius;
+    //! \f$\sigma_{s\theta}\f$: range of the bilateral filtering of normals (Eqs. 4-5).
+    CV_PROP_RW double sigmaNormal;
+    //! \f$R\f$ of Eq. 12: a face joins a region when its normal differs from \f$N_{\theta V}\f$ by at most R.
+    CV_PROP_RW double regionThreshold;
+    //! Range of \f$s_N\f$ in the trilateral normal filter (Eqs. 15-16).
+    CV_PROP_RW double sigmaNormalRange;
+    //! Range of \f$s_V\f$ in the trilateral vertex filter (Eqs. 18-19), a length.
+    CV_PROP_RW double sigmaDistance;
+    //! Filter passes; each recomputes the normals from the positions of the previous pass.
+    CV_PROP_RW int iterations;
+    //! The TrilateralMeshSolver used (never TRILATERAL_MESH_SOLVER_AUTO in used parameters).
+    CV_PROP_RW int solver;
+    //! Ceres fit: weight of a vertex's motion along its normal, against the edge terms.
+    CV_PROP_RW double fitNormalWeight;
+    //! Ceres fit: weight of a vertex's motion across its normal.
+    CV_PROP_RW double fitTangentWeight;
+    //! \f$\ell\f$: mean edge length of the input.
+    CV_PROP_RW double meanEdgeLength;
+    //! The spread of averaged normals of Eq. 11 (see above).
+    CV_PROP_RW double normalSpread;
+    //! \f$\hat\nu\f$, the estimated normal noise; 0 in TRILATERAL_TUNING_PAPER mode.
+    CV_PROP_RW double normalNoise;
+    //! \f$\hat d\f$, the estimated position noise; 0 in TRILATERAL_TUNING_PAPER mode.
+    CV_PROP_RW double distanceNoise;
+};
+
+/** @brief What TrilateralMeshFilter found in the last mesh it filtered. */
+struct CV_EXPORTS_W_SIMPLE TrilateralMeshStatistics
+{
+    CV_WRAP TrilateralMeshStatistics();
+
+    CV_PROP_RW int vertices;
+    CV_PROP_RW int faces;
+    //! Distinct edges of the active faces.
+    CV_PROP_RW int edges;
+    //! Edges of one face.
+    CV_PROP_RW int boundaryEdges;
+    //! Edges of three or more faces.
+    CV_PROP_RW int nonManifoldEdges;
+    //! Faces that name a vertex twice (ignored).
+    CV_PROP_RW int repeatedIndexFaces;
+    //! Faces with the three vertices of an earlier face, in any order (ignored).
+    CV_PROP_RW int duplicateFaces;
+    //! Faces of zero area in the input (they have no normal; ignored).
+    CV_PROP_RW int zeroAreaFaces;
+    //! Vertices of no face (copied unchanged).
+    CV_PROP_RW int isolatedVertices;
+};
+
+/** @brief Denoises a triangle mesh with the trilateral filter of @cite Choudhury2003 §4.2.
+
+The vertex positions are smoothed towards a piecewise-smooth surface whose sharp edges are kept:
+normals are smoothed only over an adaptive region of faces similar to the vertex's, grown by
+breadth-first search, so that no smoothing crosses a sharp crease.
+
+**The paper's pipeline** (TRILATERAL_MESH_SOLVER_CLOSED_FORM), per iteration:
+-# vertex normals \f$N_V\f$: the given ones in the first iteration, else the area-weighted means
+   of the incident face normals;
+-# \f$N_{\theta V}\f$: bilateral filtering of the vertex normals (Eqs. 4-5 with normals for
+   gradients), domain Gaussian on the 3-D distance, over the vertices joined to V by edges within
+   windowRadius;
+-# the region \f$f_\theta\f$ of V (Eq. 12): breadth-first search over faces sharing an edge,
+   within windowRadius, while \f$|N_{\theta V} - N_F| \le R\f$;
+-# the plane \f$P_V\f$ through V orthogonal to \f$N_{\theta V}\f$ (Eq. 13);
+-# \f$N_{V,out}\f$: the trilateral normal filter (Eqs. 14-16), domain weight on the distance of the
+   face centroid to V, range weight on \f$|N_F - N_{\theta V}|\f$, normalised;
+-# the trilateral vertex filter (Eqs. 17-19): the signed distances of the region's face
+   centroids to \f$P_V\f$, weighted by a domain Gaussian on the distance from V to their
+   projections on \f$P_V\f$ and a range Gaussian of sigmaDistance, are averaged, and V moves by the
+   mean.
+
+**The Ceres pipeline** (TRILATERAL_MESH_SOLVER_CERES), per iteration: the same normal filter
+(Eqs. 4-5, 12, 14-16) centred at each face (its centroid and normal in place of V's), then
+the vertices fitted to the filtered face normals (see TRILATERAL_MESH_SOLVER_CERES), anchored to
+the input positions with fitNormalWeight along the vertex normal and fitTangentWeight across it.
+
+**Interpretations** (each covered by a test):
+- every \f$\sigma\f$ is a standard deviation; weights are Gaussians \f$e^{-d^2/2\sigma^2}\f$;
+  normals are unit vectors and every filtered normal is normalised;
+- breadth-first searches follow the mesh's connectivity: vertices through edges, faces through
+  shared edges (at a non-manifold edge every two of its faces are adjacent); a surface that
+  passes near another without sharing an edge does not take part;
+- a region always holds the faces around its centre (around V; for a face, those sharing a
+  vertex with it) and grows from them by Eq. 12. The paper starts the search "at vertex V";
+  testing the first ring too leaves a vertex whose own faces are all outliers with an empty
+  region, so that it never moves (9.5 degrees mean error on the evaluation pairs instead of 8.6;
+  5.5 instead of 5.1 for the Ceres pipeline);
+- Eq. 18 moves V along \f$N_{V,out}\f$ by a distance measured along \f$N_{\theta V}\f$; here V moves
+  along \f$N_{\theta V}\f$, the direction the distance was measured in, which places it on the
+  weighted mean plane parallel to \f$P_V\f$ (8.6 degrees instead of 8.7, and fewer faces turned
+  over: 15 instead of 30 on the block pair); \f$N_{V,out}\f$ is the output normal;
+- iterations re-estimate the normals from the new positions (the paper shows a single pass);
+- at a sharp crease the faces around a vertex lie on both sides, so the single plane
+  \f$P_V\f$ of the closed form cuts the crease: on a noisy cube its 90-degree edges come out
+  near 55 degrees. The Ceres pipeline, which gives every face its own plane, keeps them within
+  a degree.
+
+**Meshes.** vertices: N x 3 (one channel) or N x 1 / 1 x N (three channels), CV_32F or CV_64F;
+faces: M x 3 (or M x 1 / 1 x M three-channel) CV_32S vertex indices from 0, counter-clockwise
+seen from outside (the filter needs consistent orientation, not a particular one). dst has the
+layout and type of vertices and the same vertex order; the faces are not changed. Bad input:
+- an index outside [0, N), a non-finite coordinate or normal, a wrong layout or type: cv::Exception;
+- an empty vertex set: dst (and dstNormals) are released; faces must then be empty;
+- faces that name a vertex twice, repeated copies of a face (the same vertices in any order) and
+  faces of zero area in the input (no normal): ignored, as if absent, and kept in the face list.
+  A face whose area vanishes during the iterations takes no part while it has none;
+- boundaries: filtered like the rest with one-sided neighbourhoods; vertices move along normals,
+  so open borders do not shrink inwards;
+- non-manifold edges and vertices: allowed; see the adjacency above;
+- vertices of no valid face (isolated): copied unchanged; their output normal is the given one
+  (normalised) or zero.
+
+@param vertices input positions.
+@param faces triangles.
+@param dst output positions, same layout and type as vertices.
+@param sigmaSpace \f$\sigma_{c\theta}\f$ in model units; 0 derives \f$1.5\,\ell\f$; must be finite and >= 0.
+@param solver one of TrilateralMeshSolver.
+@param normals optional vertex normals, same layout as vertices (any length; a zero row means
+unknown). Used as \f$N_V\f$ in the first closed-form iteration; the Ceres pipeline filters face
+normals, which come from the positions, and does not use them.
+@param dstNormals optional output: the filtered vertex normals (\f$N_{V,out}\f$ of the last
+closed-form iteration; for the Ceres pipeline the area-weighted means of the filtered face normals
+around each vertex), unit length (zero for a vertex without a face of non-zero area), layout and
+type of vertices.
+*/
+CV_EXPORTS_W void trilateralMeshFilter(InputArray vertices, InputArray faces, OutputArray dst,
+                                       double sigmaSpace = 0, int solver = TRILATERAL_MESH_SOLVER_AUTO,
+                                       InputArray normals = noArray(), OutputArray dstNormals = noArray());
+
+/** @brief The trilateral mesh filter as an Algorithm: parameters with overrides, the statistics of
+the last mesh and the sizes of its regions. See trilateralMeshFilter for the method.
+
+Overrides: sigmaNormal, regionThreshold, sigmaNormalRange, sigmaDistance, fitNormalWeight and
+fitTangentWeight replace the derived value in every iteration when set > 0; sigmaSpace 0 and
+iterations -1 derive. Setters throw cv::Exception for values out of range.
+*/
+class CV_EXPORTS_W TrilateralMeshFilter : public Algorithm
+{
+public:
+    /** @brief Filters a mesh; see trilateralMeshFilter for the arguments. */
+    CV_WRAP virtual void filter(InputArray vertices, InputArray faces, OutputArray dst,
+                                InputArray normals = noArray(), OutputArray dstNormals = noArray()) = 0;
+
+    /** @brief \f$\sigma_{c\theta}\f$ in model units (>= 0); 0 derives it from the mean edge length. */
+    CV_WRAP virtual double getSigmaSpace() const = 0;
+    /** @copybrief getSigmaSpace @see getSigmaSpace */
+    CV_WRAP virtual void setSigmaSpace(double sigmaSpace) = 0;
+    /** @brief \f$\beta\f$ of Eq. 11, in (0, 1]; 0.15 by default. */
+    CV_WRAP virtual double getBeta() const = 0;
+    /** @copybrief getBeta @see getBeta */
+    CV_WRAP virtual void setBeta(double beta) = 0;
+    /** @brief One of TrilateralTuning: TRILATERAL_TUNING_PAPER uses §3.3 only, TRILATERAL_TUNING_NOISE_AWARE (default) adds the noise floors of TrilateralMeshParams. */
+    CV_WRAP virtual int getTuning() const = 0;
+    /** @copybrief getTuning @see getTuning */
+    CV_WRAP virtual void setTuning(int tuning) = 0;
+    /** @brief Number of passes (>= 0); -1 derives it from the solver (default). */
+    CV_WRAP virtual int getIterations() const = 0;
+    /** @copybrief getIterations @see getIterations */
+    CV_WRAP virtual void setIterations(int iterations) = 0;
+    /** @brief One of TrilateralMeshSolver. */
+    CV_WRAP virtual int getSolver() const = 0;
+    /** @copybrief getSolver @see getSolver */
+    CV_WRAP virtual void setSolver(int solver) = 0;
+
+    /** @brief Override of \f$\sigma_{s\theta}\f$ (Eqs. 4-5); 0 derives it (default). */
+    CV_WRAP virtual double getSigmaNormal() const = 0;
+    /** @copybrief getSigmaNormal @see getSigmaNormal */
+    CV_WRAP virtual void setSigmaNormal(double sigmaNormal) = 0;
+    /** @brief Override of \f$R\f$ (Eq. 12); 0 derives it (default). */
+    CV_WRAP virtual double getRegionThreshold() const = 0;
+    /** @copybrief getRegionThreshold @see getRegionThreshold */
+    CV_WRAP virtual void setRegionThreshold(double regionThreshold) = 0;
+    /** @brief Override of the range of \f$s_N\f$ (Eqs. 15-16); 0 derives it (default). */
+    CV_WRAP virtual double getSigmaNormalRange() const = 0;
+    /** @copybrief getSigmaNormalRange @see getSigmaNormalRange */
+    CV_WRAP virtual void setSigmaNormalRange(double sigmaNormalRange) = 0;
+    /** @brief Override of the range of \f$s_V\f$ (Eqs. 18-19), a length; 0 derives it (default). */
+    CV_WRAP virtual double getSigmaDistance() const = 0;
+    /** @copybrief getSigmaDistance @see getSigmaDistance */
+    CV_WRAP virtual void setSigmaDistance(double sigmaDistance) = 0;
+    /** @brief Override of TrilateralMeshParams::fitNormalWeight (Ceres fit); 0 derives it (default). */
+    CV_WRAP virtual double getFitNormalWeight() const = 0;
+    /** @copybrief getFitNormalWeight @see getFitNormalWeight */
+    CV_WRAP virtual void setFitNormalWeight(double weight) = 0;
+    /** @brief Override of TrilateralMeshParams::fitTangentWeight (Ceres fit); 0 derives it (default). */
+    CV_WRAP virtual double getFitTangentWeight() const = 0;
+    /** @copybrief getFitTangentWeight @see getFitTangentWeight */
+    CV_WRAP virtual void setFitTangentWeight(double weight) = 0;
+
+    /** @brief Parameters of the first iteration of the last call; all zero before the first call. */
+    CV_WRAP virtual TrilateralMeshParams getUsedParams() const = 0;
+    /** @brief Counts of the last mesh's elements and defects. */
+    CV_WRAP virtual TrilateralMeshStatistics getStatistics() const = 0;
+    /** @brief Number of faces in the adaptive region of each centre in the last iteration of the
+    last call, CV_32SC1: N x 1 (one per vertex) for the closed form, M x 1 (one per face) for the
+    Ceres pipeline. Empty before the first call or when no iteration ran. */
+    CV_WRAP virtual void getRegionSize(OutputArray regionSize) const = 0;
+};
+
+/** @brief Creates a TrilateralMeshFilter.
+
+@param sigmaSpace \f$\sigma_{c\theta}\f$ in model units; 0 derives it.
+@param solver one of TrilateralMeshSolver.
+@param iterations number of passes; -1 derives it.
+*/
+CV_EXPORTS_W Ptr<TrilateralMeshFilter> createTrilateralMeshFilter(double sigmaSpace = 0,
+                                                                  int solver = TRILATERAL_MESH_SOLVER_AUTO,
+                                                                  int iterations = -1);
+
+namespace stages {
+
+/** @brief Area-weighted vertex normals (§4.2, "if normals are unknown"): per vertex, the mean of
+the unit normals of its valid faces weighted by their areas, normalised; a zero row for a vertex
+of no valid face. Output: layout and type of vertices. */
+CV_EXPORTS void meshVertexNormals(InputArray vertices, InputArray faces, OutputArray normals);
+
+/** @brief Eqs. 4-5 on vertex normals: \f$N_{\theta V}\f$ (see trilateralMeshFilter), normalised.
+
+@param vertices, faces the mesh.
+@param normals unit vertex normals (zero rows take no part and stay zero).
+@param smoothed output, layout and type of vertices.
+@param sigmaSpace domain sigma (> 0).
+@param sigmaNormal range sigma on the difference of normals (>= 0).
+@param windowRadius vertices farther than this take no part (>= 0).
+*/
+CV_EXPORTS void smoothMeshNormals(InputArray vertices, InputArray faces, InputArray normals, OutputArray smoothed,
+                                  double sigmaSpace, double sigmaNormal, double windowRadius);
+
+/** @brief One closed-form step, Eqs. 12-19: the regions, \f$N_{V,out}\f$ and the new positions,
+from \f$N_{\theta V}\f$ (as smoothMeshNormals gives it) and the sigmaSpace, windowRadius,
+regionThreshold, sigmaNormalRange and sigmaDistance of @p params.
+
+@param regionSize optional N x 1 CV_32S output: faces in each vertex's region.
+*/
+CV_EXPORTS void trilateralMeshVertices(InputArray vertices, InputArray faces, InputArray smoothedNormals,
+                                       OutputArray dst, OutputArray dstNormals, const TrilateralMeshParams& params,
+                                       OutputArray regionSize = noArray());
+
+/** @brief The normal filter centred at each face (Eqs. 4-5, 12, 14-16) with the sigmaSpace,
+windowRadius, sigmaNormal, regionThreshold and sigmaNormalRange of @p params.
+
+@param faceNormals output M x 3, the depth of vertices; zero rows for faces without a normal.
+@param regionSize optional M x 1 CV_32S output: faces in each face's region.
+*/
+CV_EXPORTS void trilateralMeshFaceNormals(InputArray vertices, InputArray faces, OutputArray faceNormals,
+                                          const TrilateralMeshParams& params, OutputArray regionSize = noArray());
+
+/** @brief The least-squares fit of TRILATERAL_MESH_SOLVER_CERES: positions starting at
+@p vertices whose edges are orthogonal to @p faceNormals (M x 3, zero rows ignored), anchored to
+@p anchor (layout of vertices) with the fitNormalWeight and fitTangentWeight of @p params, lengths
+in units of params.meanEdgeLength (derived from @p anchor when 0). Throws StsNotImplemented in
+builds without Ceres. */
+CV_EXPORTS void fitMeshToFaceNormals(InputArray vertices, InputArray faces, InputArray faceNormals,
+                                     InputArray anchor, OutputArray dst, const TrilateralMeshParams& params);
+
+/** @brief The parameters trilateralMeshFilter derives for the first iteration (see
+TrilateralMeshParams); overrides as in TrilateralMeshFilter (fields > 0 replace derived values). */
+CV_EXPORTS TrilateralMeshParams deriveMeshParams(InputArray vertices, InputArray faces, double sigmaSpace = 0,
+                                                 double beta = 0.15, int tuning = TRILATERAL_TUNING_NOISE_AWARE,
+                                                 int solver = TRILATERAL_MESH_SOLVER_AUTO,
+                                                 const TrilateralMeshParams& overrides = TrilateralMeshParams());
+
+} // namespace stages
+
+//! @}
+
+}} // namespace cv::trilateral
+
+#endif

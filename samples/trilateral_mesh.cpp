@@ -1,0 +1,231 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// Denoises a triangle mesh with the trilateral mesh filter (Choudhury & Tumblin 2003, Sec. 4.2).
+// Reads and writes OBJ, OFF and PLY (ascii and binary) through OpenMesh; the output has the
+// input's vertex order and faces, so that results can be compared vertex by vertex.
+//
+//   trilateral_mesh INPUT OUTPUT [--sigma=S] [--iterations=N] [--solver=auto|closed|ceres] [--bench]
+
+#include "mesh_io.hpp"
+
+#include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/trilateral.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <functional>
+#include <iostream>
+#include <string>
+
+namespace {
+
+namespace tri = cv::trilateral;
+
+const char* keys =
+    "{@input     |        | input mesh: .obj, .off or .ply (ascii or binary)}"
+    "{@output    |        | output mesh: .obj, .off or .ply; same vertex order and faces as the input}"
+    "{sigma      | 0      | spatial sigma in model units; 0 derives it from the mean edge length}"
+    "{iterations | -1     | filter passes; -1 derives them (2 closed form, 8 Ceres)}"
+    "{solver     | auto   | vertex update: 'closed' (the paper's vertex filter), 'ceres' (least-squares fit) or 'auto' (ceres where built)}"
+    "{ascii      |        | write .ply as ascii instead of binary}"
+    "{bench      |        | print per-stage timings (the output may then be omitted)}"
+    "{repeat     | 3      | timing runs for --bench (the median is printed)}"
+    "{threads    | -1     | worker threads (cv::setNumThreads); -1 leaves OpenCV's default}"
+    "{help h     |        | show this help}";
+
+// Progress lines are printed for meshes at least this large.
+const int kLargeMesh = 100000;
+
+bool supportedFormat(const std::string& path)
+{
+    const size_t dot = path.find_last_of('.');
+    std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
+    for (char& c : ext)
+        c = (char)std::tolower((unsigned char)c);
+    // Formats that store shared vertices and faces, so that the vertex order survives.
+    return ext == "obj" || ext == "off" || ext == "ply";
+}
+
+double nowMs() { return cv::getTickCount() * 1000.0 / cv::getTickFrequency(); }
+
+double medianMs(const std::function<void()>& f, int repeat)
+{
+    std::vector<double> t;
+    for (int i = 0; i < repeat; i++)
+    {
+        const double t0 = nowMs();
+        f();
+        t.push_back(nowMs() - t0);
+    }
+    std::sort(t.begin(), t.end());
+    return t[t.size() / 2];
+}
+
+const char* solverName(int s)
+{
+    return s == tri::TRILATERAL_MESH_SOLVER_CERES ? "ceres" : s == tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM ? "closed" : "auto";
+}
+
+void printStatistics(const tri::TrilateralMeshStatistics& s, size_t polygons)
+{
+    std::cout << "  " << s.vertices << " vertices, " << s.faces << " triangles";
+    if ((size_t)s.faces != polygons)
+        std::cout << " (from " << polygons << " polygons, written back as read)";
+    std::cout << ", " << s.edges << " edges\n"
+              << "  boundary edges " << s.boundaryEdges << ", non-manifold edges " << s.nonManifoldEdges
+              << ", isolated vertices " << s.isolatedVertices << "\n";
+    if (s.repeatedIndexFaces || s.duplicateFaces || s.zeroAreaFaces)
+        std::cout << "  ignored: " << s.repeatedIndexFaces << " faces naming a vertex twice, " << s.duplicateFaces
+                  << " duplicate faces, " << s.zeroAreaFaces << " zero-area faces\n";
+}
+
+void bench(const cv::Mat& V, const cv::Mat& F, double sigma, int iterations, int repeat)
+{
+    cv::Mat N, Nt, out, outN, FN;
+    std::cout << "bench (" << cv::getNumThreads() << " threads, median of " << repeat
+              << " runs; every stage line includes its own checks and adjacency, the first line alone):\n";
+    auto line = [](const std::string& name, double ms) {
+        std::cout << "  " << name << std::string(name.size() < 52 ? 52 - name.size() : 1, ' ') << ms << " ms\n";
+    };
+    line("checks + adjacency + vertex normals", medianMs([&] { tri::stages::meshVertexNormals(V, F, N); }, repeat));
+    tri::TrilateralMeshParams p;
+    line("parameter derivation", medianMs([&] {
+        p = tri::stages::deriveMeshParams(V, F, sigma, 0.15, tri::TRILATERAL_TUNING_NOISE_AWARE, tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM);
+    }, repeat));
+    line("Eqs. 4-5 vertex normal smoothing", medianMs([&] {
+        tri::stages::smoothMeshNormals(V, F, N, Nt, p.sigmaSpace, p.sigmaNormal, p.windowRadius);
+    }, repeat));
+    line("Eqs. 12-19 closed-form vertex step", medianMs([&] {
+        tri::stages::trilateralMeshVertices(V, F, Nt, out, outN, p);
+    }, repeat));
+    line("face-centred normal filter (Ceres pipeline)", medianMs([&] {
+        tri::stages::trilateralMeshFaceNormals(V, F, FN, p);
+    }, repeat));
+    for (int s : {tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM, tri::TRILATERAL_MESH_SOLVER_CERES})
+    {
+        cv::Ptr<tri::TrilateralMeshFilter> f = tri::createTrilateralMeshFilter(sigma, s, iterations);
+        double ms = 0;
+        try
+        {
+            if (s == tri::TRILATERAL_MESH_SOLVER_CERES)
+            {
+                // One fit on its own, from the input.
+                tri::TrilateralMeshParams q = tri::stages::deriveMeshParams(V, F, sigma, 0.15, tri::TRILATERAL_TUNING_NOISE_AWARE, s);
+                line("Ceres least-squares fit", medianMs([&] { tri::stages::fitMeshToFaceNormals(V, F, FN, V, out, q); }, repeat));
+            }
+            ms = medianMs([&] { f->filter(V, F, out); }, repeat);
+        }
+        catch (const cv::Exception& e)
+        {
+            std::cout << "  " << solverName(s) << ": " << e.err << "\n";
+            continue;
+        }
+        line(std::string("whole filter, ") + solverName(s) + ", " + std::to_string(f->getUsedParams().iterations) + " iterations", ms);
+    }
+}
+
+int run(int argc, char** argv)
+{
+    cv::CommandLineParser parser(argc, argv, keys);
+    parser.about("Trilateral mesh denoising (Choudhury & Tumblin 2003, Sec. 4.2).");
+    if (parser.has("help"))
+    {
+        parser.printMessage();
+        return 0;
+    }
+    const std::string input = parser.get<std::string>("@input");
+    const std::string output = parser.get<std::string>("@output");
+    const double sigma = parser.get<double>("sigma");
+    const int iterations = parser.get<int>("iterations");
+    const std::string solverArg = parser.get<std::string>("solver");
+    const bool doBench = parser.has("bench");
+    const int repeat = std::max(1, parser.get<int>("repeat"));
+    const int threads = parser.get<int>("threads");
+    if (!parser.check())
+    {
+        parser.printErrors();
+        return 2;
+    }
+    if (input.empty() || (output.empty() && !doBench))
+    {
+        parser.printMessage();
+        return 2;
+    }
+    for (const std::string& path : {input, output})
+        if (!path.empty() && !supportedFormat(path))
+        {
+            std::cerr << path << ": the mesh formats are .obj, .off and .ply\n";
+            return 2;
+        }
+    int solver;
+    if (solverArg == "auto")
+        solver = tri::TRILATERAL_MESH_SOLVER_AUTO;
+    else if (solverArg == "closed")
+        solver = tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM;
+    else if (solverArg == "ceres")
+        solver = tri::TRILATERAL_MESH_SOLVER_CERES;
+    else
+    {
+        std::cerr << "--solver must be 'auto', 'closed' or 'ceres'\n";
+        return 2;
+    }
+
+    if (threads >= 0)
+        cv::setNumThreads(threads);
+    double t0 = nowMs();
+    mesh_io::Mesh m = mesh_io::read(input);
+    const cv::Mat faces = mesh_io::triangulate(m.polygons);
+    const bool large = faces.rows >= kLargeMesh;
+    if (large)
+        std::cout << "[1/3] read " << input << " in " << (nowMs() - t0) << " ms\n" << std::flush;
+
+    const cv::Mat vertices = m.vertices;
+    cv::Ptr<tri::TrilateralMeshFilter> f = tri::createTrilateralMeshFilter(sigma, solver, iterations);
+    cv::Mat out, outNormals;
+    if (large)
+        std::cout << "[2/3] filtering " << faces.rows << " triangles...\n" << std::flush;
+    t0 = nowMs();
+    f->filter(vertices, faces, out, m.normals, outNormals);
+    const double ms = nowMs() - t0;
+    const tri::TrilateralMeshParams p = f->getUsedParams();
+    std::cout << input << ":\n";
+    printStatistics(f->getStatistics(), m.polygons.size());
+    std::cout << "  solver " << solverName(p.solver) << ", " << p.iterations << " iterations, sigmaSpace " << p.sigmaSpace
+              << " (mean edge " << p.meanEdgeLength << "), window " << p.windowRadius << "\n"
+              << "  first iteration: sigmaNormal " << p.sigmaNormal << ", R " << p.regionThreshold
+              << ", sigmaNormalRange " << p.sigmaNormalRange << ", sigmaDistance " << p.sigmaDistance
+              << " (normal spread " << p.normalSpread << ", noise " << p.normalNoise << " / " << p.distanceNoise << ")\n"
+              << "  filtered in " << ms << " ms\n";
+
+    if (!output.empty())
+    {
+        t0 = nowMs();
+        m.vertices = out;
+        if (!m.normals.empty())
+            m.normals = outNormals;
+        mesh_io::write(output, m, parser.has("ascii"));
+        if (large)
+            std::cout << "[3/3] wrote " << output << " in " << (nowMs() - t0) << " ms\n";
+    }
+    if (doBench)
+        bench(vertices, faces, sigma, iterations, repeat);
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    try
+    {
+        return run(argc, argv);
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "error: " << e.what() << "\n";
+        return 1;
+    }
+}
