@@ -24,46 +24,33 @@ void filterDetailField(const Layout& L, const Field<WT>& src, const Field<WT>& g
     out.create(C, n);
     const Window<WT> window(L, sigmaSpace, windowRadius);
     const kernels::KernelTable<WT>& kern = kernels::table<WT>();
-    const int chunks = (W + kChunk - 1) / kChunk;
     const WT negInv = (WT)negInvTwoSigma2(sigmaRange, C);
 
-    parallel_for_(Range(0, (int)(L.lines() * chunks)), [&](const Range& range) {
-        std::vector<WT> scratch((size_t)(C + 1) * std::min(W, (int)kChunk));
-        LineTaps<WT> taps;
-        size_t current = (size_t)-1;
-        for (int item = range.start; item < range.end; item++)
-        {
-            const size_t line = (size_t)item / chunks;
-            const int chunk = item % chunks;
-            if (line != current)
-            {
-                taps.select(window, L, line);
-                current = line;
-            }
-            kernels::DetailRowArgs<WT> a;
-            a.src = src.data;
-            a.grad = gtheta.data;
-            a.radius = radius.data;
-            a.out = out.data;
-            a.valid = valid.empty() ? nullptr : valid.data;
-            a.scratch = scratch.data();
-            a.total = n;
-            a.lineStart = (ptrdiff_t)(line * W);
-            a.C = C;
-            a.D = D;
-            a.width = W;
-            a.x0 = chunk * kChunk;
-            a.x1 = std::min(W, a.x0 + (int)kChunk);
-            // Only taps inside the largest region of the chunk can have a non-zero weight.
-            int hmax = -1;
-            for (int x = a.x0; x < a.x1; x++)
-                hmax = std::max(hmax, (int)radius.data[a.lineStart + x]);
-            if (hmax < 0)
-                continue;   // every sample of the chunk is missing: fromPlanar restores them
-            a.taps = taps.row(taps.endForRadius[std::min(hmax, windowRadius)]);
-            a.negInvTwoSigma2 = negInv;
-            kern.filterDetailRow(a);
-        }
+    forEachChunk(L, window, C + 1, [&](size_t line, int x0, int x1, const LineTaps<WT>& taps, WT* scratch) {
+        const ptrdiff_t lineStart = (ptrdiff_t)(line * W);
+        // Only taps inside the largest region of the chunk can have a non-zero weight.
+        int hmax = -1;
+        for (int x = x0; x < x1; x++)
+            hmax = std::max(hmax, (int)radius.data[lineStart + x]);
+        if (hmax < 0)
+            return;   // every sample of the chunk is missing: fromPlanar restores them
+        kernels::DetailRowArgs<WT> a;
+        a.src = src.data;
+        a.grad = gtheta.data;
+        a.radius = radius.data;
+        a.out = out.data;
+        a.valid = valid.empty() ? nullptr : valid.data;
+        a.scratch = scratch;
+        a.total = n;
+        a.lineStart = lineStart;
+        a.C = C;
+        a.D = D;
+        a.width = W;
+        a.x0 = x0;
+        a.x1 = x1;
+        a.taps = taps.row(taps.endForRadius[std::min(hmax, windowRadius)]);
+        a.negInvTwoSigma2 = negInv;
+        kern.filterDetailRow(a);
     });
 }
 

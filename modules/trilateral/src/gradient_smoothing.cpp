@@ -21,42 +21,28 @@ void smoothGradientField(const Layout& L, const Field<WT>& grad, int channels, c
     out.create(K, n);
     const Window<WT> window(L, sigmaSpace, windowRadius);
     const kernels::KernelTable<WT>& kern = kernels::table<WT>();
-    const int chunks = (W + kChunk - 1) / kChunk;
     const WT negInv = (WT)negInvTwoSigma2(sigmaGradient, channels);
 
-    parallel_for_(Range(0, (int)(L.lines() * chunks)), [&](const Range& range) {
-        std::vector<WT> scratch((size_t)(K + 1) * std::min(W, (int)kChunk));
-        LineTaps<WT> taps;
-        size_t current = (size_t)-1;
-        for (int item = range.start; item < range.end; item++)
-        {
-            const size_t line = (size_t)item / chunks;
-            const int chunk = item % chunks;
-            if (line != current)
-            {
-                taps.select(window, L, line);
-                current = line;
-            }
-            kernels::GradientRowArgs<WT> a;
-            a.grad = grad.data;
-            a.out = out.data;
-            a.valid = valid.empty() ? nullptr : valid.data;
-            a.scratch = scratch.data();
-            a.total = n;
-            a.lineStart = (ptrdiff_t)(line * W);
-            a.K = K;
-            a.width = W;
-            a.x0 = chunk * kChunk;
-            a.x1 = std::min(W, a.x0 + (int)kChunk);
-            a.taps = taps.all();
-            a.negInvTwoSigma2 = negInv;
-            kern.smoothGradientRow(a);
-            if (!valid.empty())
-                for (int x = a.x0; x < a.x1; x++)
-                    if (valid.data[a.lineStart + x] == 0)
-                        for (int k = 0; k < K; k++)
-                            out.data[(size_t)k * n + a.lineStart + x] = 0;
-        }
+    forEachChunk(L, window, K + 1, [&](size_t line, int x0, int x1, const LineTaps<WT>& taps, WT* scratch) {
+        kernels::GradientRowArgs<WT> a;
+        a.grad = grad.data;
+        a.out = out.data;
+        a.valid = valid.empty() ? nullptr : valid.data;
+        a.scratch = scratch;
+        a.total = n;
+        a.lineStart = (ptrdiff_t)(line * W);
+        a.K = K;
+        a.width = W;
+        a.x0 = x0;
+        a.x1 = x1;
+        a.taps = taps.all();
+        a.negInvTwoSigma2 = negInv;
+        kern.smoothGradientRow(a);
+        if (!valid.empty())
+            for (int x = x0; x < x1; x++)
+                if (valid.data[a.lineStart + x] == 0)
+                    for (int k = 0; k < K; k++)
+                        out.data[(size_t)k * n + a.lineStart + x] = 0;
     });
 }
 

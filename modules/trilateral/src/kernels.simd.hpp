@@ -129,42 +129,23 @@ void smoothGradientRowT(const GradientRowArgs<WT>& a)
         for (int k = 0; k < K; k++)
             nb[k] = a.grad + (size_t)k * a.total + off;
         const WT* m = MASK ? a.valid + off : nullptr;
-        if (KC > 0)
+        // With KC > 0, K is a compile-time constant: the component loops unroll and the sample
+        // loop vectorises.
+        TRI_IVDEP
+        for (int j = lo; j < hi; j++)
         {
-            TRI_IVDEP
-            for (int j = lo; j < hi; j++)
+            WT d2 = 0;
+            for (int k = 0; k < K; k++)
             {
-                WT d2 = 0;
-                for (int k = 0; k < KC; k++)
-                {
-                    const WT e = nb[k][j] - centre[k][j];
-                    d2 += e * e;
-                }
-                WT w = c * expNeg(d2 * a.negInvTwoSigma2);
-                if (MASK)
-                    w *= m[j];
-                sumW[j] += w;
-                for (int k = 0; k < KC; k++)
-                    acc[k][j] += w * nb[k][j];
+                const WT e = nb[k][j] - centre[k][j];
+                d2 += e * e;
             }
-        }
-        else
-        {
-            for (int j = lo; j < hi; j++)
-            {
-                WT d2 = 0;
-                for (int k = 0; k < K; k++)
-                {
-                    const WT e = nb[k][j] - centre[k][j];
-                    d2 += e * e;
-                }
-                WT w = c * expNeg(d2 * a.negInvTwoSigma2);
-                if (MASK)
-                    w *= m[j];
-                sumW[j] += w;
-                for (int k = 0; k < K; k++)
-                    acc[k][j] += w * nb[k][j];
-            }
+            WT w = c * expNeg(d2 * a.negInvTwoSigma2);
+            if (MASK)
+                w *= m[j];
+            sumW[j] += w;
+            for (int k = 0; k < K; k++)
+                acc[k][j] += w * nb[k][j];
         }
     }
     for (int k = 0; k < K; k++)
@@ -217,52 +198,27 @@ void filterDetailRowT(const DetailRowArgs<WT>& a)
         for (int c = 0; c < C; c++)
             nb[c] = a.src + (size_t)c * a.total + off;
         const WT* m = MASK ? a.valid + off : nullptr;
-        if (CC > 0 && DC > 0)
+        // With CC, DC > 0 the channel and axis loops unroll and the sample loop vectorises.
+        TRI_IVDEP
+        for (int j = lo; j < hi; j++)
         {
-            TRI_IVDEP
-            for (int j = lo; j < hi; j++)
+            WT det[kC];
+            WT d2 = 0;
+            for (int c = 0; c < C; c++)
             {
-                WT det[kC];
-                WT d2 = 0;
-                for (int c = 0; c < CC; c++)
-                {
-                    WT p = centre[c][j];
-                    for (int d = 0; d < DC; d++)
-                        p += grad[c * DC + d][j] * z[d];
-                    det[c] = nb[c][j] - p;
-                    d2 += det[c] * det[c];
-                }
-                WT w = cw * expNeg(d2 * a.negInvTwoSigma2);
-                w = rad[j] >= ch ? w : (WT)0;
-                if (MASK)
-                    w *= m[j];
-                sumW[j] += w;
-                for (int c = 0; c < CC; c++)
-                    acc[c][j] += w * det[c];
+                WT p = centre[c][j];
+                for (int d = 0; d < D; d++)
+                    p += grad[c * D + d][j] * z[d];
+                det[c] = nb[c][j] - p;
+                d2 += det[c] * det[c];
             }
-        }
-        else
-        {
-            for (int j = lo; j < hi; j++)
-            {
-                WT det[kC];
-                WT d2 = 0;
-                for (int c = 0; c < C; c++)
-                {
-                    WT p = centre[c][j];
-                    for (int d = 0; d < D; d++)
-                        p += grad[c * D + d][j] * z[d];
-                    det[c] = nb[c][j] - p;
-                    d2 += det[c] * det[c];
-                }
-                WT w = cw * expNeg(d2 * a.negInvTwoSigma2);
-                w = rad[j] >= ch ? w : (WT)0;
-                if (MASK)
-                    w *= m[j];
-                sumW[j] += w;
-                for (int c = 0; c < C; c++)
-                    acc[c][j] += w * det[c];
-            }
+            WT w = cw * expNeg(d2 * a.negInvTwoSigma2);
+            w = rad[j] >= ch ? w : (WT)0;
+            if (MASK)
+                w *= m[j];
+            sumW[j] += w;
+            for (int c = 0; c < C; c++)
+                acc[c][j] += w * det[c];
         }
     }
     for (int c = 0; c < C; c++)

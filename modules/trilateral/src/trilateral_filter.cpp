@@ -99,8 +99,8 @@ TrilateralParams run(const Mat& src, Mat& dst, double sigmaSpace, double beta, i
     return P;
 }
 
-TrilateralParams filterImpl(InputArray srcArr, OutputArray dstArr, double sigmaSpace, double beta, int tuning,
-                            const TrilateralParams& overrides, Maps* maps)
+//! The input as a continuous Mat, after every argument check the filter needs.
+Mat checkedSignal(InputArray srcArr, double sigmaSpace, double beta, int tuning, const TrilateralParams& overrides)
 {
     Mat src = srcArr.getMat();
     checkSignal(src, "src");
@@ -108,8 +108,13 @@ TrilateralParams filterImpl(InputArray srcArr, OutputArray dstArr, double sigmaS
     checkBeta(beta);
     checkTuning(tuning);
     checkOverrides(overrides);
-    if (!src.isContinuous())
-        src = src.clone();
+    return src.isContinuous() ? src : src.clone();
+}
+
+TrilateralParams filterImpl(InputArray srcArr, OutputArray dstArr, double sigmaSpace, double beta, int tuning,
+                            const TrilateralParams& overrides, Maps* maps)
+{
+    const Mat src = checkedSignal(srcArr, sigmaSpace, beta, tuning, overrides);
     // An output that shares memory with the input is written after the last read of the input,
     // but dst.create() may reallocate: keep the input alive through a header copy.
     dstArr.create(src.dims, src.size.p, src.type());
@@ -137,14 +142,7 @@ TrilateralParams deriveParams(InputArray srcArr, double sigmaSpace, double beta,
                               const TrilateralParams& overrides)
 {
     using namespace impl;
-    Mat src = srcArr.getMat();
-    checkSignal(src, "src");
-    checkSigmaSpace(sigmaSpace);
-    checkBeta(beta);
-    checkTuning(tuning);
-    checkOverrides(overrides);
-    if (!src.isContinuous())
-        src = src.clone();
+    const Mat src = checkedSignal(srcArr, sigmaSpace, beta, tuning, overrides);
     const Layout L = Layout::of(src);
     if (L.ndims == 0)
         return deriveParamsFromStats(0, sigmaSpace, beta, tuning, 0.0, 0.0, 0, overrides);

@@ -7,6 +7,7 @@
 
 #include "signal.hpp"
 #include "kernels.hpp"
+#include "opencv2/core/utility.hpp"
 
 namespace cv {
 namespace trilateral {
@@ -45,6 +46,32 @@ struct LineTaps
     kernels::TapRow<WT> row(int count) const;
     kernels::TapRow<WT> all() const { return row((int)delta.size()); }
 };
+
+/** Calls body(line, x0, x1, taps, scratch) for every chunk [x0, x1) of every line, in parallel:
+the taps of `window` that stay inside the signal for the line, and scratch space of
+`scratchPerSample` values per sample of a chunk, owned by the calling thread. */
+template<typename WT, typename Body>
+void forEachChunk(const Layout& L, const Window<WT>& window, int scratchPerSample, const Body& body)
+{
+    const int W = L.width();
+    const int chunks = (W + kChunk - 1) / kChunk;
+    parallel_for_(Range(0, (int)(L.lines() * chunks)), [&](const Range& range) {
+        std::vector<WT> scratch((size_t)scratchPerSample * std::min(W, (int)kChunk));
+        LineTaps<WT> taps;
+        size_t current = (size_t)-1;
+        for (int item = range.start; item < range.end; item++)
+        {
+            const size_t line = (size_t)item / chunks;
+            if (line != current)
+            {
+                taps.select(window, L, line);
+                current = line;
+            }
+            const int x0 = (item % chunks) * kChunk;
+            body(line, x0, std::min(W, x0 + (int)kChunk), taps, scratch.data());
+        }
+    });
+}
 
 //! Window radius for a domain sigma: ceil(3 sigma), at least 1, at most the signal's reach.
 int windowRadiusFor(const Layout& L, double sigma);
