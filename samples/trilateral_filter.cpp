@@ -12,6 +12,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/trilateral.hpp>
 
+#include "sample_utils.hpp"
+
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -28,40 +30,6 @@ const char* keys =
     "{bench      |        | time the filter beside cv::bilateralFilter with the same spatial sigma and window}"
     "{repeat     | 5      | timing runs for --bench (the median is printed)}"
     "{help h     |        | show this help}";
-
-std::string lowerExtension(const std::string& path)
-{
-    const size_t dot = path.find_last_of('.');
-    std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
-    for (char& c : ext)
-        c = (char)std::tolower((unsigned char)c);
-    return ext;
-}
-
-bool formatHoldsFloat(const std::string& path)
-{
-    const std::string e = lowerExtension(path);
-    return e == "exr" || e == "hdr" || e == "pic" || e == "tif" || e == "tiff" || e == "pfm";
-}
-
-double medianMs(std::vector<double> t)
-{
-    std::sort(t.begin(), t.end());
-    return t[t.size() / 2];
-}
-
-template<typename F>
-double timeMs(F f, int repeat)
-{
-    std::vector<double> t;
-    for (int i = 0; i < repeat; i++)
-    {
-        const int64 t0 = cv::getTickCount();
-        f();
-        t.push_back((cv::getTickCount() - t0) * 1000.0 / cv::getTickFrequency());
-    }
-    return medianMs(t);
-}
 
 void writeRegions(const std::string& path, const cv::Mat& radius, int windowRadius)
 {
@@ -119,15 +87,15 @@ int run(int argc, char** argv)
         return 1;
     }
     const bool isFloat = src.depth() == CV_32F || src.depth() == CV_64F;
-    if (!output.empty() && isFloat && !formatHoldsFloat(output))
+    if (!output.empty() && isFloat && !sample::formatHoldsFloat(output))
     {
-        std::cerr << input << " holds floating-point data: write it to .exr, .hdr, .tif or .pfm, not ." << lowerExtension(output) << "\n";
+        std::cerr << input << " holds floating-point data: write it to .exr, .hdr, .tif or .pfm, not ." << sample::lowerExtension(output) << "\n";
         return 2;
     }
 
     cv::Ptr<cv::trilateral::TrilateralFilter> filter = cv::trilateral::createTrilateralFilter(sigma, beta, tuning);
     cv::Mat dst;
-    const double ms = timeMs([&] { filter->filter(src, dst); }, 1);
+    const double ms = sample::medianTimeMs([&] { filter->filter(src, dst); }, 1);
     const cv::trilateral::TrilateralParams p = filter->getUsedParams();
     cv::Mat radius;
     filter->getRegionRadius(radius);
@@ -171,8 +139,8 @@ int run(int argc, char** argv)
         cv::minMaxLoc(b.reshape(1), &minV, &maxV);
         const double sigmaColor = b.depth() == CV_8U ? 30.0 : 0.1 * (maxV - minV);
         cv::Mat out;
-        const double tTri = timeMs([&] { cv::trilateral::trilateralFilter(b, out, sigma, beta, tuning); }, repeat);
-        const double tBil = timeMs([&] { cv::bilateralFilter(b, out, d, sigmaColor, sigma); }, repeat);
+        const double tTri = sample::medianTimeMs([&] { cv::trilateral::trilateralFilter(b, out, sigma, beta, tuning); }, repeat);
+        const double tBil = sample::medianTimeMs([&] { cv::bilateralFilter(b, out, d, sigmaColor, sigma); }, repeat);
         std::cout << "bench (" << cv::typeToString(b.type()) << ", " << cv::getNumThreads() << " threads, median of "
                   << repeat << "):\n"
                   << "  trilateralFilter(sigma=" << sigma << ")            " << tTri << " ms\n"
@@ -186,15 +154,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-    // Debian's OpenCV reads OpenEXR only when asked to.
-    setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0);
-    try
-    {
-        return run(argc, argv);
-    }
-    catch (const std::exception& e)
-    {
-        std::cerr << "error: " << e.what() << "\n";
-        return 1;
-    }
+    return sample::runMain(argc, argv, run);
 }

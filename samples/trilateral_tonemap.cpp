@@ -18,6 +18,8 @@
 #include <opencv2/photo.hpp>
 #include <opencv2/trilateral.hpp>
 
+#include "sample_utils.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -55,21 +57,6 @@ struct Settings
 {
     float gamma, contrast, saturation, sigma, beta, range;
 };
-
-std::string lowerExtension(const std::string& path)
-{
-    const size_t dot = path.find_last_of('.');
-    std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
-    for (char& c : ext)
-        c = (char)std::tolower((unsigned char)c);
-    return ext;
-}
-
-bool formatHoldsFloat(const std::string& path)
-{
-    const std::string e = lowerExtension(path);
-    return e == "exr" || e == "hdr" || e == "pic" || e == "tif" || e == "tiff" || e == "pfm";
-}
 
 std::vector<std::string> split(const std::string& s, char sep)
 {
@@ -368,7 +355,7 @@ int run(int argc, char** argv)
     if (!output.empty())
     {
         const cv::Mat ldr = tonemap(method, s, hdr);
-        if (!cv::imwrite(output, formatHoldsFloat(output) ? ldr : to8U(ldr)))
+        if (!cv::imwrite(output, sample::formatHoldsFloat(output) ? ldr : to8U(ldr)))
         {
             std::cerr << "cannot write " << output << "\n";
             return 1;
@@ -385,15 +372,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-    // Debian's OpenCV reads OpenEXR only when asked to.
-    setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0);
-    try
-    {
-        return run(argc, argv);
-    }
-    catch (const std::exception& e)
-    {
-        std::cerr << "error: " << e.what() << "\n";
-        return 1;
-    }
+    return sample::runMain(argc, argv, run);
 }
