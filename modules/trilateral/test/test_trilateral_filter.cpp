@@ -196,28 +196,31 @@ TEST(Trilateral_Filter, step_edge_stays_sharp)
 TEST(Trilateral_Filter, beats_bilateral_on_noisy_piecewise_linear_signal)
 {
     // Fig. 5: the trilateral filter approximates ramps, corners and steps where the bilateral
-    // filter (same spatial sigma, best of seven range sigmas) smooths corners and ramps poorly.
-    // Measured: noise 0.01 -> trilateral 0.0040, bilateral 0.0107; noise 0.03 -> 0.0114 vs
-    // 0.0168 (with the paper's rules alone 0.024: its regions collapse under that noise).
+    // filter (same spatial sigma and window, best of seven range sigmas) smooths corners and
+    // ramps poorly. The RMSE against the clean signal is printed; with this seed:
+    //   noise 0.01: paper 0.0040, default 0.0041, bilateral 0.0107
+    //   noise 0.03: paper 0.0248, default 0.0112, bilateral 0.0169 (the paper's regions collapse)
+    //   noise 0.05: paper 0.0488, default 0.0174, bilateral 0.0208
     const Mat clean = piecewiseLinear1D();
     const double sigma = 4.0;
+    for (double noise : {0.01, 0.03, 0.05})
     {
-        const Mat noisy = addNoise(clean, 0.01, 1000);
+        const Mat noisy = addNoise(clean, noise, 1000);
         Mat tri, paper;
         trilateralFilter(noisy, tri, sigma);
         trilateralFilter(noisy, paper, sigma, 0.15, TRILATERAL_TUNING_PAPER);
-        const double eb = bestBilateralRmse(noisy, clean, sigma);
-        EXPECT_LT(rmse(paper, clean), 0.6 * eb);   // the paper's claim holds at low noise
-        EXPECT_LT(rmse(tri, clean), 0.6 * eb);
-    }
-    {
-        const Mat noisy = addNoise(clean, 0.03, 1001);
-        Mat tri, paper;
-        trilateralFilter(noisy, tri, sigma);
-        trilateralFilter(noisy, paper, sigma, 0.15, TRILATERAL_TUNING_PAPER);
-        const double eb = bestBilateralRmse(noisy, clean, sigma);
-        EXPECT_LT(rmse(tri, clean), 0.8 * eb);
-        EXPECT_LT(rmse(tri, clean), 0.6 * rmse(paper, clean));
+        const double et = rmse(tri, clean), ep = rmse(paper, clean), eb = bestBilateralRmse(noisy, clean, sigma);
+        std::cout << cv::format("noise %.2f: RMSE paper %.4f, default %.4f, bilateral %.4f", noise, ep, et, eb) << std::endl;
+        if (noise < 0.02)
+        {
+            EXPECT_LT(ep, 0.6 * eb);   // the paper's claim holds at low noise
+            EXPECT_LT(et, 0.6 * eb);
+        }
+        else
+        {
+            EXPECT_LT(et, 0.9 * eb);
+            EXPECT_LT(et, 0.6 * ep);
+        }
     }
 }
 

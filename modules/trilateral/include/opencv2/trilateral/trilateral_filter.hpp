@@ -47,7 +47,7 @@ gradients:
 On clean signals and typical photographs the floors are below the paper's values and the result
 equals TRILATERAL_TUNING_PAPER. On a noisy piecewise-linear 1-D signal (1200 samples, ramps of
 slope 0.04, steps of 2.5-4, \f$\sigma_{c\theta} = 4\f$) the RMSE against the clean signal at noise
-0.03 is 0.011 with the floors, 0.024 with the paper's rules (the regions collapse), and 0.017 for
+0.03 is 0.011 with the floors, 0.025 with the paper's rules (the regions collapse), and 0.017 for
 cv::bilateralFilter at its best range sigma.
 */
 struct CV_EXPORTS_W_SIMPLE TrilateralParams
