@@ -28,11 +28,13 @@ apt_get() { as_root env DEBIAN_FRONTEND=noninteractive apt-get -q -y -o Dpkg::Us
 
 missing=()
 for p in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q '^install ok installed$' || missing+=("$p")
+    [ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)" = "install ok installed" ] || missing+=("$p")
 done
 
 etc=/etc/apt
-opencv_source_known() { apt-cache showsrc opencv 2>/dev/null | grep -q '^Package: opencv$'; }
+# Not 'apt-cache ... | grep -q': grep would stop reading early, apt-cache would die of SIGPIPE,
+# and with pipefail the check would fail although the package is known.
+opencv_source_known() { [ -n "$(apt-cache showsrc opencv 2>/dev/null | sed -n '/^Package: opencv$/p')" ]; }
 
 # Whether a deb-src entry for a Debian archive is configured (one-line or deb822 format).
 has_debian_deb_src() {
