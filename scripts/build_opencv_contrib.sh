@@ -107,7 +107,7 @@ step "Accuracy tests"
 
 step "Perf pass: $perf_filter, $perf_threads threads, at most $perf_samples samples"
 perf_xml=$build/perf_trilateral.xml
-rm -f "$perf_xml" "$perf_xml.tonemap"
+rm -f "$perf_xml" "$perf_xml.tonemap" "$perf_xml.mesh"
 "$build/bin/opencv_perf_trilateral" --perf_threads="$perf_threads" --perf_force_samples="$perf_samples" \
     --gtest_filter='*TrilateralVsBilateral*' --gtest_param_filter="$perf_filter" \
     --gtest_output="xml:$perf_xml"
@@ -115,8 +115,11 @@ rm -f "$perf_xml" "$perf_xml.tonemap"
 # OpenCV's Reinhard; the baseline takes seconds per run, so three samples.
 "$build/bin/opencv_perf_trilateral" --perf_threads="$perf_threads" --perf_force_samples=3 \
     --gtest_filter='*Tonemap1MP*' --gtest_output="xml:$perf_xml.tonemap"
+# Mesh denoising of a noisy torus (20k and 100k triangles), closed form and Ceres.
+"$build/bin/opencv_perf_trilateral" --perf_threads="$perf_threads" --perf_force_samples=3 \
+    --gtest_filter='*TrilateralMesh*' --gtest_output="xml:$perf_xml.mesh"
 # The figures to quote: ratios of medians measured in this one process.
-"$python" - "$perf_xml" "$perf_xml.tonemap" <<'EOF'
+"$python" - "$perf_xml" "$perf_xml.tonemap" "$perf_xml.mesh" <<'EOF'
 import sys, xml.etree.ElementTree as ET
 def medians(path):
     out = {}
@@ -141,6 +144,12 @@ if 'TONEMAP_TRILATERAL' not in tone:
 print('\n1 MP CV_32FC3 tone mapping: ms, and trilateral / method')
 for p, ms in sorted(tone.items()):
     print('%-28s %10.1f %8.2f' % (p, ms, tone['TONEMAP_TRILATERAL'] / ms))
+mesh = {p: ms for (n, p), ms in medians(sys.argv[3]).items()}
+if not mesh:
+    sys.exit('no mesh perf result in ' + sys.argv[3])
+print('\nmesh denoising, noisy torus: (triangles, solver) ms')
+for p, ms in sorted(mesh.items()):
+    print('%-28s %10.1f' % (p, ms))
 EOF
 
 step "Python test (cv2.trilateral)"
