@@ -7,6 +7,7 @@
 // input's vertex order and faces, so that results can be compared vertex by vertex.
 //
 //   trilateral_mesh INPUT OUTPUT [--sigma=S] [--iterations=N] [--solver=auto|closed|ceres] [--bench]
+//                   [--check=GROUNDTRUTH]
 
 #include "mesh_io.hpp"
 
@@ -34,6 +35,7 @@ const char* keys =
     "{bench      |        | print per-stage timings (the output may then be omitted)}"
     "{repeat     | 3      | timing runs for --bench (the median is printed)}"
     "{threads    | -1     | worker threads (cv::setNumThreads); -1 leaves OpenCV's default}"
+    "{check      |        | a noise-free mesh with the input's vertices and faces: print the errors of input and output against it}"
     "{help h     |        | show this help}";
 
 // Progress lines are printed for meshes at least this large.
@@ -82,6 +84,93 @@ void printStatistics(const tri::TrilateralMeshStatistics& s, size_t polygons)
                   << " duplicate faces, " << s.zeroAreaFaces << " zero-area faces\n";
 }
 
+//! Unnormalised normal of a polygon (Newell's method; the cross product for a triangle).
+cv::Vec3d polygonNormal(const cv::Mat& V, const std::vector<int>& p)
+{
+    auto row = [&](int i) { return cv::Vec3d(V.ptr<double>(i)); };
+    if (p.size() == 3)
+        return (row(p[1]) - row(p[0])).cross(row(p[2]) - row(p[0]));
+    cv::Vec3d n;
+    for (size_t k = 0; k < p.size(); k++)
+    {
+        const cv::Vec3d a = row(p[k]), b = row(p[(k + 1) % p.size()]);
+        n += cv::Vec3d((a[1] - b[1]) * (a[2] + b[2]), (a[2] - b[2]) * (a[0] + b[0]), (a[0] - b[0]) * (a[1] + b[1]));
+    }
+    return n;
+}
+
+/** The usual scores of mesh denoising against a noise-free mesh of the same connectivity, as the
+evaluation's meshmetrics.py computes them: Ea, the mean angle between corresponding face normals
+(degrees; faces of zero area in either mesh are skipped), and Ev, the mean distance between
+corresponding vertices over the diagonal of the truth's bounding box. Also: faces more than 90
+degrees from the truth's normal ("turned"). */
+struct Scores
+{
+    double ea = 0, ev = 0;
+    int turned = 0;
+};
+
+Scores score(const cv::Mat& V, const mesh_io::Mesh& truth)
+{
+    Scores s;
+    int n = 0;
+    for (const std::vector<int>& p : truth.polygons)
+    {
+        if (p.size() < 3)
+            continue;
+        const cv::Vec3d a = polygonNormal(V, p), b = polygonNormal(truth.vertices, p);
+        if (cv::norm(a) == 0 || cv::norm(b) == 0)
+            continue;
+        s.ea += std::atan2(cv::norm(a.cross(b)), a.dot(b)) * 180.0 / CV_PI;
+        s.turned += a.dot(b) <= 0;
+        n++;
+    }
+    s.ea /= std::max(n, 1);
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; k++)
+        cv::minMaxLoc(truth.vertices.col(k), &lo[k], &hi[k]);
+    const double diag = cv::norm(cv::Vec3d(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]));
+    for (int i = 0; i < V.rows; i++)
+        s.ev += cv::norm(V.row(i), truth.vertices.row(i));
+    s.ev /= std::max(V.rows, 1) * diag;
+    return s;
+}
+
+//! Triangles more than 90 degrees from their filtered normal at the output, and those of them
+//! also more than 90 degrees from their normal in the input: fold-overs the filter made.
+void countTurned(const cv::Mat& input, const cv::Mat& output, const cv::Mat& faces, const cv::Mat& filtered,
+                 int& fromFiltered, int& fromBoth)
+{
+    fromFiltered = fromBoth = 0;
+    if (filtered.empty())
+        return;
+    for (int f = 0; f < faces.rows; f++)
+    {
+        const std::vector<int> tri(faces.ptr<int>(f), faces.ptr<int>(f) + 3);
+        const cv::Vec3d n = polygonNormal(output, tri), t(filtered.ptr<double>(f));
+        if (t == cv::Vec3d() || n.dot(t) > 0)
+            continue;
+        fromFiltered++;
+        fromBoth += n.dot(polygonNormal(input, tri)) <= 0;
+    }
+}
+
+void check(const std::string& path, const cv::Mat& input, const std::vector<std::vector<int> >& polygons,
+           const cv::Mat& faces, const cv::Mat& output, const cv::Mat& filteredFaceNormals)
+{
+    const mesh_io::Mesh truth = mesh_io::read(path);
+    if (truth.vertices.rows != input.rows || truth.polygons != polygons)
+        throw std::runtime_error(path + ": --check needs a mesh with the input's vertex count and face list");
+    const Scores a = score(input, truth), b = score(output, truth);
+    int fromFiltered, fromBoth;
+    countTurned(input, output, faces, filteredFaceNormals, fromFiltered, fromBoth);
+    std::cout << "check against " << path << " (Ea: mean face-normal angle, degrees; Ev: mean vertex distance / bounding-box diagonal):\n"
+              << "  input:  Ea " << a.ea << ", Ev " << a.ev << ", faces > 90 degrees from the truth " << a.turned << "\n"
+              << "  output: Ea " << b.ea << ", Ev " << b.ev << ", faces > 90 degrees from the truth " << b.turned << "\n"
+              << "  output triangles > 90 degrees from their filtered normal " << fromFiltered
+              << ", of which also from their input normal " << fromBoth << "\n";
+}
+
 void bench(const cv::Mat& V, const cv::Mat& F, double sigma, int iterations, int repeat)
 {
     cv::Mat N, Nt, out, outN, FN;
@@ -104,6 +193,10 @@ void bench(const cv::Mat& V, const cv::Mat& F, double sigma, int iterations, int
     line("face-centred normal filter (Ceres pipeline)", medianMs([&] {
         tri::stages::trilateralMeshFaceNormals(V, F, FN, p);
     }, repeat));
+    // Timings only: the face-centred normals stand in for the targets of the closed-form step.
+    cv::Mat moved;
+    line("fold-over relaxation step", medianMs([&] { tri::stages::relaxMeshFoldOvers(out, F, FN, moved); }, repeat));
+    line("fold-over safeguard", medianMs([&] { tri::stages::guardMeshFoldOvers(V, F, FN, out, moved); }, repeat));
     for (int s : {tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM, tri::TRILATERAL_MESH_SOLVER_CERES})
     {
         cv::Ptr<tri::TrilateralMeshFilter> f = tri::createTrilateralMeshFilter(sigma, s, iterations);
@@ -144,6 +237,7 @@ int run(int argc, char** argv)
     const bool doBench = parser.has("bench");
     const int repeat = std::max(1, parser.get<int>("repeat"));
     const int threads = parser.get<int>("threads");
+    const std::string truthPath = parser.get<std::string>("check");
     if (!parser.check())
     {
         parser.printErrors();
@@ -154,7 +248,7 @@ int run(int argc, char** argv)
         parser.printMessage();
         return 2;
     }
-    for (const std::string& path : {input, output})
+    for (const std::string& path : {input, output, truthPath})
         if (!path.empty() && !supportedFormat(path))
         {
             std::cerr << path << ": the mesh formats are .obj, .off and .ply\n";
@@ -198,7 +292,9 @@ int run(int argc, char** argv)
               << "  first iteration: sigmaNormal " << p.sigmaNormal << ", R " << p.regionThreshold
               << ", sigmaNormalRange " << p.sigmaNormalRange << ", sigmaDistance " << p.sigmaDistance
               << " (normal spread " << p.normalSpread << ", noise " << p.normalNoise << " / " << p.distanceNoise << ")\n"
-              << "  filtered in " << ms << " ms\n";
+              << "  filtered in " << ms << " ms; vertices moved along the surface to unfold faces "
+              << f->getStatistics().relaxedVertices << ", moved back by the fold-over safeguard "
+              << f->getStatistics().guardedVertices << "\n";
 
     if (!output.empty())
     {
@@ -209,6 +305,12 @@ int run(int argc, char** argv)
         mesh_io::write(output, m, parser.has("ascii"));
         if (large)
             std::cout << "[3/3] wrote " << output << " in " << (nowMs() - t0) << " ms\n";
+    }
+    if (!truthPath.empty())
+    {
+        cv::Mat filteredFaceNormals;
+        f->getFilteredFaceNormals(filteredFaceNormals);
+        check(truthPath, vertices, m.polygons, faces, out, filteredFaceNormals);
     }
     if (doBench)
         bench(vertices, faces, sigma, iterations, repeat);

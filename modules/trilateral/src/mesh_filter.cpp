@@ -15,7 +15,7 @@ namespace trilateral {
 
 TrilateralMeshStatistics::TrilateralMeshStatistics()
     : vertices(0), faces(0), edges(0), boundaryEdges(0), nonManifoldEdges(0), repeatedIndexFaces(0),
-      duplicateFaces(0), zeroAreaFaces(0), isolatedVertices(0)
+      duplicateFaces(0), zeroAreaFaces(0), isolatedVertices(0), relaxedVertices(0), guardedVertices(0)
 {
 }
 
@@ -122,6 +122,7 @@ struct Outcome
     TrilateralMeshParams used;
     TrilateralMeshStatistics stats;
     std::vector<int> regionSize;
+    std::vector<Vec3d> faceNormals;     //!< the targets of the last iteration
 };
 
 Outcome run(InputArray vertices, InputArray faces, OutputArray dst, InputArray normalsArr, OutputArray dstNormals,
@@ -164,31 +165,48 @@ Outcome run(InputArray vertices, InputArray faces, OutputArray dst, InputArray n
     const TrilateralMeshParams base = baseParams(in, N, sigmaSpace, solver, iterations, o);
     out.used = deriveIterationParams(base, beta, tuning, normalNoise(t, g), distanceNoise(t, X, N), o);
 
-    std::vector<Vec3d> Nout = N, Xnext, Ntheta, faceNormals;
+    std::vector<Vec3d> Nout = N, Xnext, Ntheta, target;
     const bool active = base.sigmaSpace > 0;
     for (int it = 0; active && it < base.iterations; it++)
     {
         const TrilateralMeshParams p = it == 0 ? out.used
                                      : deriveIterationParams(base, beta, tuning, normalNoise(t, g), distanceNoise(t, X, N), o);
+        // The vertex update, and the filtered face normals it aims at.
         if (solver == TRILATERAL_MESH_SOLVER_CLOSED_FORM)
         {
             smoothVertexNormals(t, X, N, p.sigmaSpace, p.sigmaNormal, p.windowRadius, Ntheta);
             filterVertices(t, X, g, Ntheta, p, Nout, Xnext, &out.regionSize);
-            X.swap(Xnext);
-            computeFaceGeometry(t, X, g);
+            faceMeanNormals(t, Nout, target);
         }
         else
         {
-            filterFaceNormals(t, g, p, faceNormals, &out.regionSize);
+            filterFaceNormals(t, g, p, target, &out.regionSize);
             std::vector<Vec3d> anchorNormals;
-            areaWeightedVertexNormals(t, g, faceNormals, anchorNormals);
+            areaWeightedVertexNormals(t, g, target, anchorNormals);
             const FitSettings fs{p.fitNormalWeight, p.fitTangentWeight, p.meanEdgeLength};
-            fitVerticesToNormals(t, g.valid, faceNormals, in.X, anchorNormals, fs, X);
-            computeFaceGeometry(t, X, g);
-            areaWeightedVertexNormals(t, g, faceNormals, Nout);
+            Xnext = X;
+            fitVerticesToNormals(t, g.valid, target, in.X, anchorNormals, fs, Xnext);
         }
+        // Neither update can unfold a face lying in its target plane the wrong way round (the
+        // closed form moves vertices along normals; the fit's energy does not see orientation).
+        out.stats.relaxedVertices += relaxFoldedFaces(t, target, Xnext);
+        X.swap(Xnext);
+        computeFaceGeometry(t, X, g);
+        if (solver == TRILATERAL_MESH_SOLVER_CERES)
+            areaWeightedVertexNormals(t, g, target, Nout);
         areaWeightedVertexNormals(t, g, g.normal, N);
     }
+    if (!target.empty())
+    {
+        // No face may end turned over both from the input and from its filtered normal.
+        out.stats.guardedVertices = guardFoldOvers(t, in.X, target, X);
+        if (out.stats.guardedVertices > 0 && solver == TRILATERAL_MESH_SOLVER_CERES)
+        {
+            computeFaceGeometry(t, X, g);
+            areaWeightedVertexNormals(t, g, target, Nout);
+        }
+    }
+    out.faceNormals = target;
     // Isolated vertices (of no active face) keep their given normal.
     for (int v = 0; v < nv; v++)
         if (t.vertexFaces.count(v) == 0)
@@ -211,6 +229,19 @@ void regionsToMat(const std::vector<int>& r, OutputArray dst)
     Mat(r, true).copyTo(dst);
 }
 
+//! Per-face rows as M x 3 of the given depth; empty when there are none.
+void faceRowsToMat(const std::vector<Vec3d>& rows, int depth, OutputArray dst)
+{
+    if (!dst.needed())
+        return;
+    if (rows.empty())
+    {
+        dst.release();
+        return;
+    }
+    writePoints(rows, Mat((int)rows.size(), 3, depth), dst);
+}
+
 class TrilateralMeshFilterImpl CV_FINAL : public TrilateralMeshFilter
 {
 public:
@@ -227,6 +258,8 @@ public:
         used_ = o.used;
         stats_ = o.stats;
         regions_ = std::move(o.regionSize);
+        faceNormals_ = std::move(o.faceNormals);
+        depth_ = vertices.depth();
     }
 
     double getSigmaSpace() const CV_OVERRIDE { return sigmaSpace_; }
@@ -260,6 +293,7 @@ public:
     TrilateralMeshParams getUsedParams() const CV_OVERRIDE { return used_; }
     TrilateralMeshStatistics getStatistics() const CV_OVERRIDE { return stats_; }
     void getRegionSize(OutputArray r) const CV_OVERRIDE { regionsToMat(regions_, r); }
+    void getFilteredFaceNormals(OutputArray n) const CV_OVERRIDE { faceRowsToMat(faceNormals_, depth_, n); }
 
     void write(FileStorage& fs) const CV_OVERRIDE
     {
@@ -305,6 +339,8 @@ private:
     TrilateralMeshParams used_;
     TrilateralMeshStatistics stats_;
     std::vector<int> regions_;
+    std::vector<Vec3d> faceNormals_;
+    int depth_ = CV_64F;
 };
 
 void checkStageParams(const TrilateralMeshParams& p)
@@ -407,7 +443,7 @@ void trilateralMeshFaceNormals(InputArray vertices, InputArray faces, OutputArra
         regionSize.release();
         return;
     }
-    writePoints(out, Mat((int)out.size(), 3, in.like.empty() ? CV_64F : in.like.depth()), faceNormals);
+    faceRowsToMat(out, in.like.empty() ? CV_64F : in.like.depth(), faceNormals);
     regionsToMat(regions, regionSize);
 }
 
@@ -446,6 +482,42 @@ void fitMeshToFaceNormals(InputArray vertices, InputArray faces, InputArray face
         fitVerticesToNormals(in.topo, valid, F, A, An, fs, X);
     }
     writePoints(X, in.like, dst);
+}
+
+int guardMeshFoldOvers(InputArray vertices, InputArray faces, InputArray targetNormals, InputArray moved,
+                       OutputArray dst)
+{
+    Input in;
+    loadMesh(vertices, faces, in);
+    std::vector<Vec3d> T, Xn;
+    loadNormals(targetNormals, (int)in.topo.faces.size(), "targetNormals", T);
+    readPoints(moved, "moved", Xn);
+    if (Xn.size() != in.X.size())
+        CV_Error_(Error::StsBadSize, ("moved must have %d rows, got %d", (int)in.X.size(), (int)Xn.size()));
+    if (in.X.empty())
+    {
+        dst.release();
+        return 0;
+    }
+    const int n = guardFoldOvers(in.topo, in.X, T, Xn);
+    writePoints(Xn, in.like, dst);
+    return n;
+}
+
+int relaxMeshFoldOvers(InputArray vertices, InputArray faces, InputArray targetNormals, OutputArray dst)
+{
+    Input in;
+    loadMesh(vertices, faces, in);
+    std::vector<Vec3d> T;
+    loadNormals(targetNormals, (int)in.topo.faces.size(), "targetNormals", T);
+    if (in.X.empty())
+    {
+        dst.release();
+        return 0;
+    }
+    const int n = relaxFoldedFaces(in.topo, T, in.X);
+    writePoints(in.X, in.like, dst);
+    return n;
 }
 
 TrilateralMeshParams deriveMeshParams(InputArray vertices, InputArray faces, double sigmaSpace, double beta,

@@ -55,6 +55,24 @@ Eq. 12 grown from the faces that share a vertex with it, then Eqs. 14-16. */
 void filterFaceNormals(const Topology& t, const FaceGeometry& g, const TrilateralMeshParams& p,
                        std::vector<Vec3d>& out, std::vector<int>* regionSize);
 
+//! Per active face, the normalised sum of its vertices' normals (the closed form's filtered
+//! normal of a face); 0 where the sum vanishes and for inactive faces.
+void faceMeanNormals(const Topology& t, const std::vector<Vec3d>& vertexNormals, std::vector<Vec3d>& out);
+
+/** The fold-over safeguard (see stages::guardMeshFoldOvers): while a face that has an area at X
+is, at Xnew, of zero area or more than 90 degrees both from its target and from its normal at X,
+the moves X -> Xnew of its vertices are halved, up to three times, then cancelled. Returns the
+number of vertices whose move was shortened or cancelled. */
+int guardFoldOvers(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& target,
+                   std::vector<Vec3d>& Xnew);
+
+/** One relaxation step along the surface for the faces turned over (see
+stages::relaxMeshFoldOvers): the vertices of every face more than 90 degrees from its non-zero
+target, or of zero area, move to the mean of their neighbours projected on the plane orthogonal
+to the mean target of their faces, through guardFoldOvers; vertices on boundary or non-manifold
+edges stay. Returns the number of vertices moved (before the guard). */
+int relaxFoldedFaces(const Topology& t, const std::vector<Vec3d>& target, std::vector<Vec3d>& X);
+
 //! Median of |n_f - n_g| over the edges between two valid faces (robust scale of normal noise).
 double normalNoise(const Topology& t, const FaceGeometry& g);
 

@@ -220,12 +220,15 @@ Topology buildTopology(InputArray facesArr, const std::vector<Vec3d>& X)
                     i = j;
                 }
         };
+        t.onIrregularEdge.assign(numVertices, 0);
         forEachEdge([&](int a, int b, int, int, int n) {
             t.edgeList.push_back(Vec2i(a, b));
             if (n == 1)
                 t.boundaryEdges++;
             else if (n > 2)
                 t.nonManifoldEdges++;
+            if (n != 2)
+                t.onIrregularEdge[a] = t.onIrregularEdge[b] = 1;
         });
         buildAdjacency(numVertices, [&](auto emit) {
             for (const Vec2i& e : t.edgeList)

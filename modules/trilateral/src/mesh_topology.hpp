@@ -39,6 +39,7 @@ struct Topology
     Adjacency vertexVertices;       //!< vertices joined to each vertex by an edge of an active face
     Adjacency faceFaces;            //!< active faces sharing an edge with each active face
     std::vector<Vec2i> edgeList;    //!< every edge of the active faces once, (lower, higher)
+    std::vector<uchar> onIrregularEdge; //!< per vertex: on a boundary or non-manifold edge
 
     int repeatedIndexFaces = 0;
     int zeroAreaFaces = 0;

@@ -138,6 +138,46 @@ TEST(TrilateralMeshBadInput, bad_parameters)
     EXPECT_THROW(stages::trilateralMeshVertices(m.V, m.F, normals, out, noArray(), TrilateralMeshParams()), cv::Exception);
 }
 
+TEST(TrilateralMeshBadInput, fold_over_stages)
+{
+    const Mesh m = noisyCube();
+    Mat T, out;
+    stages::trilateralMeshFaceNormals(m.V, m.F, T, stages::deriveMeshParams(m.V, m.F));
+    // Targets: one row per face.
+    cv::Exception err = thrown([&] { stages::guardMeshFoldOvers(m.V, m.F, T.rowRange(0, 5), m.V, out); });
+    EXPECT_EQ(err.code, Error::StsBadSize);
+    EXPECT_NE(err.err.find("targetNormals must have"), std::string::npos) << err.err;
+    err = thrown([&] { stages::relaxMeshFoldOvers(m.V, m.F, T.rowRange(0, 5), out); });
+    EXPECT_NE(err.err.find("targetNormals must have"), std::string::npos) << err.err;
+    Mat badT = T.clone();
+    badT.at<double>(4, 2) = std::numeric_limits<double>::quiet_NaN();
+    err = thrown([&] { stages::relaxMeshFoldOvers(m.V, m.F, badT, out); });
+    EXPECT_EQ(err.code, Error::StsBadArg);
+    EXPECT_NE(err.err.find("targetNormals: row 4"), std::string::npos) << err.err;
+    // Moved positions: one finite row per vertex.
+    err = thrown([&] { stages::guardMeshFoldOvers(m.V, m.F, T, m.V.rowRange(1, m.V.rows), out); });
+    EXPECT_EQ(err.code, Error::StsBadSize);
+    EXPECT_NE(err.err.find("moved must have"), std::string::npos) << err.err;
+    Mat moved = m.V.clone();
+    moved.at<double>(2, 1) = std::numeric_limits<double>::infinity();
+    err = thrown([&] { stages::guardMeshFoldOvers(m.V, m.F, T, moved, out); });
+    EXPECT_EQ(err.code, Error::StsBadArg);
+    EXPECT_NE(err.err.find("moved: row 2"), std::string::npos) << err.err;
+    err = thrown([&] { stages::guardMeshFoldOvers(m.V, m.F, T, m.V.colRange(0, 2), out); });
+    EXPECT_NE(err.err.find("moved must be N x 3"), std::string::npos) << err.err;
+    // Bad faces, as everywhere.
+    const Mesh b = withFaces(m, {Vec3i(0, 1, m.V.rows)});
+    err = thrown([&] { stages::relaxMeshFoldOvers(b.V, b.F, T, out); });
+    EXPECT_EQ(err.code, Error::StsOutOfRange);
+    // An empty mesh: nothing to do.
+    out = Mat::ones(2, 3, CV_64F);
+    EXPECT_EQ(stages::guardMeshFoldOvers(Mat(), Mat(), Mat(), Mat(), out), 0);
+    EXPECT_TRUE(out.empty());
+    out = Mat::ones(2, 3, CV_64F);
+    EXPECT_EQ(stages::relaxMeshFoldOvers(Mat(), Mat(), Mat(), out), 0);
+    EXPECT_TRUE(out.empty());
+}
+
 TEST(TrilateralMeshBadInput, ceres_solver_in_a_build_without_it)
 {
     const Mesh m = noisyCube();

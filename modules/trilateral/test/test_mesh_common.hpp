@@ -111,6 +111,28 @@ inline Mesh makeCube(int n)
     return Mesh{fromRows(v), fromRows(f)};
 }
 
+//! A sheet folded along the ridge x = 0: two strips of n x n unit squares (two triangles each),
+//! sloping down from the ridge so that they meet at @p opening degrees. Normals point up and
+//! out; the border is open.
+inline Mesh makeRidge(int n, double opening)
+{
+    std::vector<Vec3d> v;
+    std::vector<Vec3i> f;
+    const double slope = (180 - opening) / 2 * CV_PI / 180;
+    for (int j = 0; j <= n; j++)
+        for (int i = -n; i <= n; i++)
+            v.push_back(Vec3d(i * std::cos(slope), j, -std::abs(i) * std::sin(slope)));
+    const int w = 2 * n + 1;
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < 2 * n; i++)
+        {
+            const int a = j * w + i, b = a + 1, c = a + w, d = c + 1;
+            f.push_back(Vec3i(a, b, d));
+            f.push_back(Vec3i(a, d, c));
+        }
+    return Mesh{fromRows(v), fromRows(f)};
+}
+
 struct FaceData
 {
     std::vector<Vec3d> n, c;

@@ -4,7 +4,8 @@
 
 // The mesh filter with default parameters on two of the evaluation pairs (noisy input, clean
 // ground truth, same connectivity): regression bounds on the mean face-normal error, no
-// shrinkage, no more faces turned over than in the input. Skipped without the evaluation data.
+// shrinkage, no more faces turned from the truth than in the input, no fold-over made by the
+// filter. Skipped without the evaluation data.
 
 #include "test_precomp.hpp"
 #include "test_mesh_common.hpp"
@@ -76,7 +77,7 @@ Scores score(const Mesh& result, const Mesh& truth)
 struct PairCase
 {
     const char* name;
-    double closedBound, ceresBound;   // mean normal error, degrees; measured 6.9 / 2.5 and 6.1 / 2.0
+    double closedBound, ceresBound;   // mean normal error, degrees; measured in the comments below
 };
 
 void PrintTo(const PairCase& c, std::ostream* os) { *os << c.name; }
@@ -104,16 +105,28 @@ TEST_P(TrilateralMeshPairs, default_parameters_denoise_without_shrinking)
     {
         SCOPED_TRACE(s == TRILATERAL_MESH_SOLVER_CERES ? "ceres" : "closed form");
         Mesh out{Mat(), noisy.F};
-        trilateralMeshFilter(noisy.V, noisy.F, out.V, 0, s);
+        Ptr<TrilateralMeshFilter> f = createTrilateralMeshFilter(0, s);
+        f->filter(noisy.V, noisy.F, out.V);
         const Scores after = score(out, truth);
         EXPECT_LT(after.ea, s == TRILATERAL_MESH_SOLVER_CERES ? c.ceresBound : c.closedBound);
         EXPECT_LT(after.ev, before.ev);
         EXPECT_LE(after.turned, before.turned);
+        // No fold-over made by the filter: no face more than 90 degrees from both its input
+        // orientation and its filtered normal.
+        Mat fn;
+        f->getFilteredFaceNormals(fn);
+        ASSERT_EQ(fn.rows, noisy.F.rows);
+        const FaceData r = faceData(out), in = faceData(noisy);
+        int folds = 0;
+        for (int k = 0; k < fn.rows; k++)
+            folds += r.n[k].dot(rowOf(fn, k)) <= 0 && r.n[k].dot(in.n[k]) <= 0;
+        EXPECT_EQ(folds, 0);
     }
 }
 
 INSTANTIATE_TEST_CASE_P(Evaluation, TrilateralMeshPairs,
-                        testing::Values(PairCase{"gd_Fandisk0.3", 8.0, 3.5},
-                                        PairCase{"gd_Twelve0.5Impulsive", 7.5, 3.0}));
+                        testing::Values(PairCase{"gd_Fandisk0.3", 8.0, 3.5},     // 6.9 / 2.5
+                                        PairCase{"gd_Fandisk0.7", 13.5, 7.0},     // 12.4 / 6.3, the most folds
+                                        PairCase{"gd_Twelve0.5Impulsive", 7.5, 3.0}));   // 6.2 / 2.0
 
 }} // namespace opencv_test::<anonymous>

@@ -20,14 +20,14 @@ enum TrilateralMeshSolver
     /** TRILATERAL_MESH_SOLVER_CERES in builds with the Ceres solver, otherwise
     TRILATERAL_MESH_SOLVER_CLOSED_FORM; TrilateralMeshParams::solver tells which ran. The default:
     on the evaluation pairs the Ceres pipeline's mean normal error is 5.1 degrees, the closed
-    form's 8.6 (see the module's documentation for the table). */
+    form's 8.2 (see the module's documentation for the table). */
     TRILATERAL_MESH_SOLVER_AUTO = -1,
     /** The paper's pipeline @cite Choudhury2003 §4.2: trilateral filtering of vertex normals and the
     closed-form trilateral vertex filter (Eqs. 17-19). Fast; it blunts sharp creases (see
     trilateralMeshFilter). */
     TRILATERAL_MESH_SOLVER_CLOSED_FORM = 0,
     /** The normal filter of §4.2.1 centred at every face, then the vertex positions fitted to the
-    filtered face normals by sparse least squares, solved with Ceres @cite CeresSolver: every edge
+    filtered face normals by sparse least squares, solved with Ceres @cite CeresSolver . Every edge
     \f$(i, j)\f$ of a face \f$f\f$ should be orthogonal to its filtered normal \f$n_f\f$ (the
     energy of @cite Sun2007), and every vertex stays near its input position \f$a_v\f$:
     \f[\sum_f \sum_{(i,j) \in f} \big(n_f \cdot (x_i - x_j)\big)^2
@@ -68,8 +68,8 @@ edge length of the input):
   every iteration, so the filter becomes more selective as the mesh gets smoother. Without the
   floors, noise of the order of \f$\sigma_{s\theta}\f$ is kept as if it were detail (the same
   weakness as in TRILATERAL_TUNING_PAPER for signals).
-- iterations: 2 for the closed form (1, 2, 3 passes: 13.5, 8.6, 8.9 degrees mean error on the
-  evaluation pairs), 8 for the Ceres pipeline (4, 8, 12: 5.4, 5.1, 5.2 degrees);
+- iterations: 2 for the closed form (1, 2, 3 passes: 13.2, 8.2, 8.5 degrees mean error on the
+  evaluation pairs), 8 for the Ceres pipeline (4, 8, 12: 5.27, 5.06, 5.08 degrees);
   fitNormalWeight 0.3, fitTangentWeight 1.
 */
 struct CV_EXPORTS_W_SIMPLE TrilateralMeshParams
@@ -111,7 +111,9 @@ struct CV_EXPORTS_W_SIMPLE TrilateralMeshStatistics
 {
     CV_WRAP TrilateralMeshStatistics();
 
+    //! Rows of the vertices.
     CV_PROP_RW int vertices;
+    //! Rows of the faces, the ignored ones included.
     CV_PROP_RW int faces;
     //! Distinct edges of the active faces.
     CV_PROP_RW int edges;
@@ -127,6 +129,12 @@ struct CV_EXPORTS_W_SIMPLE TrilateralMeshStatistics
     CV_PROP_RW int zeroAreaFaces;
     //! Vertices of no face (copied unchanged).
     CV_PROP_RW int isolatedVertices;
+    //! Vertices of folded faces moved along the surface to unfold them, summed over the
+    //! iterations (see stages::relaxMeshFoldOvers).
+    CV_PROP_RW int relaxedVertices;
+    //! Vertices whose displacement by the filter the final fold-over safeguard shortened or
+    //! cancelled (see stages::guardMeshFoldOvers).
+    CV_PROP_RW int guardedVertices;
 };
 
 /** @brief Denoises a triangle mesh with the trilateral filter of @cite Choudhury2003 §4.2.
@@ -156,6 +164,27 @@ breadth-first search, so that no smoothing crosses a sharp crease.
 the vertices fitted to the filtered face normals (see TRILATERAL_MESH_SOLVER_CERES), anchored to
 the input positions with fitNormalWeight along the vertex normal and fitTangentWeight across it.
 
+**Fold-overs** (both pipelines; not in the paper). Every face has a filtered normal, the normal
+the vertex update aims at: the face's own in the Ceres pipeline, the normalised sum of
+\f$N_{V,out}\f$ over its corners in the closed form (TrilateralMeshFilter::getFilteredFaceNormals).
+- After the vertex update of each iteration, the faces more than 90 degrees from their filtered
+  normal are relaxed once along the surface (stages::relaxMeshFoldOvers). Neither update can
+  undo such a fold: the closed form moves vertices along normals, and the fit's energy is as low
+  for a face lying in its target plane the wrong way round as for one lying the right way.
+- After the last iteration, the whole displacement goes through the fold-over safeguard
+  (stages::guardMeshFoldOvers) with the last filtered normals: where a face would end more than
+  90 degrees both from its input orientation and from its filtered normal, or without area, the
+  displacements of its vertices are halved, up to three times, then cancelled. So no face of the
+  output is turned over by the filter, for any input. Faces folded in the input may stay folded
+  where the filtered normals agree with them (an input fold is not always distinguishable from
+  a feature).
+- On the evaluation pairs the two steps lower the mean normal error from 8.6 to 8.2 degrees
+  (closed form) and from 5.14 to 5.06 (Ceres). Without them the closed form turned up to 79
+  faces per pair over (from both their input orientation and their filtered normal), the Ceres
+  pipeline up to 1; with them none, and on every pair fewer faces than in the input are more
+  than 90 degrees from the ground truth. The relaxation moves up to 11 % of the vertices
+  (counted once per iteration), the safeguard at most 8 per mesh.
+
 **Interpretations** (each covered by a test):
 - every \f$\sigma\f$ is a standard deviation; weights are Gaussians \f$e^{-d^2/2\sigma^2}\f$;
   normals are unit vectors and every filtered normal is normalised;
@@ -172,6 +201,9 @@ the input positions with fitNormalWeight along the vertex normal and fitTangentW
   weighted mean plane parallel to \f$P_V\f$ (8.6 degrees instead of 8.7, and fewer faces turned
   over: 15 instead of 30 on the block pair); \f$N_{V,out}\f$ is the output normal;
 - iterations re-estimate the normals from the new positions (the paper shows a single pass);
+- the comparisons in these interpretations, of the windows in TrilateralMeshParams and of the
+  robust loss in TRILATERAL_MESH_SOLVER_CERES were measured without the fold-over steps; those
+  of the iteration counts and of the fold-over steps themselves with them;
 - at a sharp crease the faces around a vertex lie on both sides, so the single plane
   \f$P_V\f$ of the closed form cuts the crease: on a noisy cube its 90-degree edges come out
   near 55 degrees. The Ceres pipeline, which gives every face its own plane, keeps them within
@@ -187,7 +219,8 @@ layout and type of vertices and the same vertex order; the faces are not changed
   faces of zero area in the input (no normal): ignored, as if absent, and kept in the face list.
   A face whose area vanishes during the iterations takes no part while it has none;
 - boundaries: filtered like the rest with one-sided neighbourhoods; vertices move along normals,
-  so open borders do not shrink inwards;
+  so open borders do not shrink inwards (the fold-over relaxation leaves vertices on boundary and
+  non-manifold edges in place);
 - non-manifold edges and vertices: allowed; see the adjacency above;
 - vertices of no valid face (isolated): copied unchanged; their output normal is the given one
   (normalised) or zero.
@@ -277,6 +310,11 @@ public:
     last call, CV_32SC1: N x 1 (one per vertex) for the closed form, M x 1 (one per face) for the
     Ceres pipeline. Empty before the first call or when no iteration ran. */
     CV_WRAP virtual void getRegionSize(OutputArray regionSize) const = 0;
+    /** @brief The filtered face normals of the last iteration of the last call, the normals the
+    vertex update aimed at: M x 3, the depth of the vertices, unit rows (zero rows for faces
+    without one). For the closed form, the normalised sum of \f$N_{V,out}\f$ over the face's
+    vertices. Empty before the first call or when no iteration ran. */
+    CV_WRAP virtual void getFilteredFaceNormals(OutputArray faceNormals) const = 0;
 };
 
 /** @brief Creates a TrilateralMeshFilter.
@@ -312,6 +350,11 @@ CV_EXPORTS void smoothMeshNormals(InputArray vertices, InputArray faces, InputAr
 from \f$N_{\theta V}\f$ (as smoothMeshNormals gives it) and the sigmaSpace, windowRadius,
 regionThreshold, sigmaNormalRange and sigmaDistance of @p params.
 
+@param vertices, faces the mesh.
+@param smoothedNormals \f$N_{\theta V}\f$, unit rows, layout of vertices.
+@param dst the new positions, layout and type of vertices.
+@param dstNormals optional output: \f$N_{V,out}\f$, layout and type of vertices.
+@param params the parameters (see above).
 @param regionSize optional N x 1 CV_32S output: faces in each vertex's region.
 */
 CV_EXPORTS void trilateralMeshVertices(InputArray vertices, InputArray faces, InputArray smoothedNormals,
@@ -321,7 +364,9 @@ CV_EXPORTS void trilateralMeshVertices(InputArray vertices, InputArray faces, In
 /** @brief The normal filter centred at each face (Eqs. 4-5, 12, 14-16) with the sigmaSpace,
 windowRadius, sigmaNormal, regionThreshold and sigmaNormalRange of @p params.
 
+@param vertices, faces the mesh.
 @param faceNormals output M x 3, the depth of vertices; zero rows for faces without a normal.
+@param params the parameters (see above).
 @param regionSize optional M x 1 CV_32S output: faces in each face's region.
 */
 CV_EXPORTS void trilateralMeshFaceNormals(InputArray vertices, InputArray faces, OutputArray faceNormals,
@@ -334,6 +379,51 @@ in units of params.meanEdgeLength (derived from @p anchor when 0). Throws StsNot
 builds without Ceres. */
 CV_EXPORTS void fitMeshToFaceNormals(InputArray vertices, InputArray faces, InputArray faceNormals,
                                      InputArray anchor, OutputArray dst, const TrilateralMeshParams& params);
+
+/** @brief The fold-over safeguard of trilateralMeshFilter: shortens the moves from @p vertices to
+@p moved that would turn faces over.
+
+A face is acceptable after the move when it has an area and is within 90 degrees of its target
+normal or of its own normal before the move. While a face is not, the moves of its vertices are
+halved, up to three times, and then cancelled. A face whose vertices are all back where they
+were is acceptable, so this ends with every face that has an area in @p vertices acceptable.
+The filter applies it to its whole displacement (from its input to its output, the targets being
+the filtered face normals of the last iteration), so that no face of its output is turned over
+both from the input and from its filtered normal, and to each relaxMeshFoldOvers step.
+
+@param vertices positions before the move.
+@param faces the mesh.
+@param targetNormals M x 3 (or M x 1 three-channel), one target per face (normalised here); a
+zero row: the face is acceptable only within 90 degrees of its normal before the move.
+@param moved positions after the move, as many rows as @p vertices, finite.
+@param dst the guarded positions, layout and type of @p vertices: each row is the row of
+@p moved, of @p vertices, or on the segment between them at 1/2, 1/4 or 1/8 of the move.
+@return the number of vertices whose move was shortened or cancelled.
+*/
+CV_EXPORTS int guardMeshFoldOvers(InputArray vertices, InputArray faces, InputArray targetNormals,
+                                  InputArray moved, OutputArray dst);
+
+/** @brief One relaxation step along the surface for the faces turned over, the unfolding step of
+trilateralMeshFilter's iterations.
+
+A face is turned over when it is more than 90 degrees from its (non-zero) target normal, or has
+no area. Each vertex of such a face moves to the mean of its neighbours (the vertices it shares
+an edge with), projected on the plane orthogonal to the mean target of its faces: it moves along
+the surface the targets describe, not across it. Vertices on a boundary or non-manifold edge
+stay (the mean of their neighbours lies inwards, or between sheets). The step goes through
+guardMeshFoldOvers, so that no face ends it turned away from both its target and its
+orientation before the step. Neither vertex update can undo such a fold by itself: the closed
+form moves vertices along normals, and the fit's edge terms are as small for a face lying in
+its target plane the wrong way round as for one lying the right way.
+
+@param vertices positions.
+@param faces the mesh.
+@param targetNormals M x 3 (or M x 1 three-channel), one target per face (normalised here); zero
+rows: faces that are not tested.
+@param dst the new positions, layout and type of @p vertices (the input where no face is turned over).
+@return the number of vertices moved (before guardMeshFoldOvers shortened any move).
+*/
+CV_EXPORTS int relaxMeshFoldOvers(InputArray vertices, InputArray faces, InputArray targetNormals, OutputArray dst);
 
 /** @brief The parameters trilateralMeshFilter derives for the first iteration (see
 TrilateralMeshParams); overrides as in TrilateralMeshFilter (fields > 0 replace derived values). */
