@@ -3,6 +3,7 @@
 // of this distribution and at http://opencv.org/license.html.
 
 #include "mesh_io.hpp"
+#include "sample_utils.hpp"
 
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/IO/exporter/BaseExporter.hh>
@@ -196,15 +197,6 @@ private:
     OpenMesh::BaseKernel noProperties_;
 };
 
-std::string lowerExtension(const std::string& path)
-{
-    const size_t dot = path.find_last_of('.');
-    std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
-    for (char& c : ext)
-        c = (char)std::tolower((unsigned char)c);
-    return ext;
-}
-
 cv::Mat toMat(const std::vector<Vec3d>& v)
 {
     cv::Mat m((int)v.size(), 3, CV_64F);
@@ -243,7 +235,7 @@ void write(const std::string& path, const Mesh& mesh, bool ascii)
     CV_Assert(mesh.vertices.type() == CV_64FC1 && mesh.vertices.cols == 3);
     CV_Assert(mesh.normals.empty() || (mesh.normals.type() == CV_64FC1 && mesh.normals.size() == mesh.vertices.size()));
     OpenMesh::IO::Options opt;
-    const std::string ext = lowerExtension(path);
+    const std::string ext = sample::lowerExtension(path);
     if (!ascii && (ext == "ply" || ext == "stl" || ext == "om"))
         opt += OpenMesh::IO::Options::Binary;
     if (!mesh.normals.empty())

@@ -10,6 +10,7 @@
 //                   [--check=GROUNDTRUTH]
 
 #include "mesh_io.hpp"
+#include "sample_utils.hpp"
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/utility.hpp>
@@ -52,19 +53,6 @@ bool supportedFormat(const std::string& path)
 }
 
 double nowMs() { return cv::getTickCount() * 1000.0 / cv::getTickFrequency(); }
-
-double medianMs(const std::function<void()>& f, int repeat)
-{
-    std::vector<double> t;
-    for (int i = 0; i < repeat; i++)
-    {
-        const double t0 = nowMs();
-        f();
-        t.push_back(nowMs() - t0);
-    }
-    std::sort(t.begin(), t.end());
-    return t[t.size() / 2];
-}
 
 const char* solverName(int s)
 {
@@ -179,24 +167,24 @@ void bench(const cv::Mat& V, const cv::Mat& F, double sigma, int iterations, int
     auto line = [](const std::string& name, double ms) {
         std::cout << "  " << name << std::string(name.size() < 52 ? 52 - name.size() : 1, ' ') << ms << " ms\n";
     };
-    line("checks + adjacency + vertex normals", medianMs([&] { tri::stages::meshVertexNormals(V, F, N); }, repeat));
+    line("checks + adjacency + vertex normals", sample::medianTimeMs([&] { tri::stages::meshVertexNormals(V, F, N); }, repeat));
     tri::TrilateralMeshParams p;
-    line("parameter derivation", medianMs([&] {
+    line("parameter derivation", sample::medianTimeMs([&] {
         p = tri::stages::deriveMeshParams(V, F, sigma, 0.15, tri::TRILATERAL_TUNING_NOISE_AWARE, tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM);
     }, repeat));
-    line("Eqs. 4-5 vertex normal smoothing", medianMs([&] {
+    line("Eqs. 4-5 vertex normal smoothing", sample::medianTimeMs([&] {
         tri::stages::smoothMeshNormals(V, F, N, Nt, p.sigmaSpace, p.sigmaNormal, p.windowRadius);
     }, repeat));
-    line("Eqs. 12-19 closed-form vertex step", medianMs([&] {
+    line("Eqs. 12-19 closed-form vertex step", sample::medianTimeMs([&] {
         tri::stages::trilateralMeshVertices(V, F, Nt, out, outN, p);
     }, repeat));
-    line("face-centred normal filter (Ceres pipeline)", medianMs([&] {
+    line("face-centred normal filter (Ceres pipeline)", sample::medianTimeMs([&] {
         tri::stages::trilateralMeshFaceNormals(V, F, FN, p);
     }, repeat));
     // Timings only: the face-centred normals stand in for the targets of the closed-form step.
     cv::Mat moved;
-    line("fold-over relaxation step", medianMs([&] { tri::stages::relaxMeshFoldOvers(out, F, FN, moved); }, repeat));
-    line("fold-over safeguard", medianMs([&] { tri::stages::guardMeshFoldOvers(V, F, FN, out, moved); }, repeat));
+    line("fold-over relaxation step", sample::medianTimeMs([&] { tri::stages::relaxMeshFoldOvers(out, F, FN, moved); }, repeat));
+    line("fold-over safeguard", sample::medianTimeMs([&] { tri::stages::guardMeshFoldOvers(V, F, FN, out, moved); }, repeat));
     for (int s : {tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM, tri::TRILATERAL_MESH_SOLVER_CERES})
     {
         cv::Ptr<tri::TrilateralMeshFilter> f = tri::createTrilateralMeshFilter(sigma, s, iterations);
@@ -207,9 +195,9 @@ void bench(const cv::Mat& V, const cv::Mat& F, double sigma, int iterations, int
             {
                 // One fit on its own, from the input.
                 tri::TrilateralMeshParams q = tri::stages::deriveMeshParams(V, F, sigma, 0.15, tri::TRILATERAL_TUNING_NOISE_AWARE, s);
-                line("Ceres least-squares fit", medianMs([&] { tri::stages::fitMeshToFaceNormals(V, F, FN, V, out, q); }, repeat));
+                line("Ceres least-squares fit", sample::medianTimeMs([&] { tri::stages::fitMeshToFaceNormals(V, F, FN, V, out, q); }, repeat));
             }
-            ms = medianMs([&] { f->filter(V, F, out); }, repeat);
+            ms = sample::medianTimeMs([&] { f->filter(V, F, out); }, repeat);
         }
         catch (const cv::Exception& e)
         {
@@ -321,13 +309,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-    try
-    {
-        return run(argc, argv);
-    }
-    catch (const std::exception& e)
-    {
-        std::cerr << "error: " << e.what() << "\n";
-        return 1;
-    }
+    return sample::runMain(argc, argv, run);
 }

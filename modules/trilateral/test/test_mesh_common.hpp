@@ -333,6 +333,24 @@ inline Mesh transformed(const Mesh& m, const Matx33d& R, const Vec3d& t)
     return r;
 }
 
+//! Whether this build has the Ceres solver (TRILATERAL_MESH_SOLVER_AUTO then picks it).
+inline bool haveCeres()
+{
+    const Mesh m = makeGrid(3);
+    return stages::deriveMeshParams(m.V, m.F).solver == TRILATERAL_MESH_SOLVER_CERES;
+}
+
+//! The solvers this build can run.
+inline std::vector<int> solvers()
+{
+    std::vector<int> s{TRILATERAL_MESH_SOLVER_CLOSED_FORM};
+    if (haveCeres())
+        s.push_back(TRILATERAL_MESH_SOLVER_CERES);
+    return s;
+}
+
+inline std::string solverName(int s) { return s == TRILATERAL_MESH_SOLVER_CERES ? "ceres" : "closed form"; }
+
 }} // namespace opencv_test::mesh_test
 
 #endif

@@ -14,23 +14,6 @@ namespace opencv_test { namespace {
 
 using namespace mesh_test;
 
-bool haveCeres()
-{
-    Mesh m = makeGrid(3);
-    return stages::deriveMeshParams(m.V, m.F, 0, 0.15, TRILATERAL_TUNING_NOISE_AWARE,
-                                    TRILATERAL_MESH_SOLVER_AUTO).solver == TRILATERAL_MESH_SOLVER_CERES;
-}
-
-std::vector<int> solvers()
-{
-    std::vector<int> s{TRILATERAL_MESH_SOLVER_CLOSED_FORM};
-    if (haveCeres())
-        s.push_back(TRILATERAL_MESH_SOLVER_CERES);
-    return s;
-}
-
-std::string solverName(int s) { return s == TRILATERAL_MESH_SOLVER_CERES ? "ceres" : "closed form"; }
-
 // A noisy plane (noise 0.3 edge lengths along its normal, the level of the evaluation pairs)
 // becomes flat, and its open border does not shrink.
 TEST(TrilateralMesh, noisy_plane_becomes_flat)

@@ -13,22 +13,6 @@ namespace opencv_test { namespace {
 
 using namespace mesh_test;
 
-bool haveCeres()
-{
-    const Mesh m = makeGrid(3);
-    return stages::deriveMeshParams(m.V, m.F).solver == TRILATERAL_MESH_SOLVER_CERES;
-}
-
-std::vector<int> solvers()
-{
-    std::vector<int> s{TRILATERAL_MESH_SOLVER_CLOSED_FORM};
-    if (haveCeres())
-        s.push_back(TRILATERAL_MESH_SOLVER_CERES);
-    return s;
-}
-
-std::string solverName(int s) { return s == TRILATERAL_MESH_SOLVER_CERES ? "ceres" : "closed form"; }
-
 //! Faces of V more than 90 degrees from their target (the non-zero rows of T) and, when @p before
 //! is given, from their normal in @p before as well.
 int turnedOver(const Mat& V, const Mat& F, const Mat& T, const Mat& before = Mat())
