@@ -4,7 +4,9 @@
 
 // Inner loops of the trilateral filter. Included once per instruction set by kernels_<isa>.cpp
 // with TRILATERAL_ISA naming the namespace; the loops are written so that the compiler
-// vectorises them along the innermost axis (tap outer, samples inner, no exp() call per tap).
+// vectorises them along the innermost axis (no exp() call per tap). Away from the ends of a line
+// the samples go in register blocks with the taps inside; near the ends, and for channel counts
+// without a compiled-in kernel, tap outer and samples inner.
 
 #ifndef TRILATERAL_ISA
 #error "define TRILATERAL_ISA before including kernels.simd.hpp"
@@ -100,10 +102,41 @@ TRI_INLINE bool tapRange(int x0, int x1, int width, int dx, int& lo, int& hi)
 
 enum { kMaxComponents = 4 * 32 };
 
+// Bytes of the samples of a register block: one vector for AVX2 and AVX-512, two for SSE/NEON
+// (measured with GCC 12: one 16-byte vector ran 3x slower than the tap-outer loops for one
+// channel, two 64-byte vectors 10x slower).
+#if defined(__AVX512F__)
+enum { kBlockBytes = 64 };
+#else
+enum { kBlockBytes = 32 };
+#endif
+
+/** The part [b0, b1) of a chunk where every tap is inside the line, as whole register blocks of
+`block` samples: the whole-block loops need no per-tap bounds. False when a tap misses the chunk
+altogether (a line shorter than the window), or no whole block fits. */
+template<typename WT>
+bool blockedSpan(const TapRow<WT>& taps, int x0, int x1, int width, int block, int& b0, int& b1)
+{
+    b0 = 0;
+    b1 = x1 - x0;
+    for (int t = 0; t < taps.count; t++)
+    {
+        int lo, hi;
+        if (!tapRange(x0, x1, width, taps.dx[t], lo, hi))
+            return false;
+        b0 = lo > b0 ? lo : b0;
+        b1 = hi < b1 ? hi : b1;
+    }
+    b1 = b0 + (b1 > b0 ? (b1 - b0) / block * block : 0);
+    return b1 > b0;
+}
+
 // ---- Eqs. 4-5: bilateral smoothing of the gradient field ---------------------------------------
 // KC is the compile-time number of components (0: use a.K).
+
+// The samples [s0, s1) of the chunk, tap outer and samples inner, accumulated in a.scratch.
 template<typename WT, int KC, bool MASK>
-void smoothGradientRowT(const GradientRowArgs<WT>& a)
+void smoothGradientSpan(const GradientRowArgs<WT>& a, int s0, int s1)
 {
     const int K = KC > 0 ? KC : a.K;
     const int n = a.x1 - a.x0;
@@ -115,14 +148,13 @@ void smoothGradientRowT(const GradientRowArgs<WT>& a)
         acc[k] = a.scratch + (size_t)(k + 1) * n;
         centre[k] = a.grad + (size_t)k * a.total + a.lineStart + a.x0;
     }
-    for (int j = 0; j < n * (K + 1); j++)
-        a.scratch[j] = 0;
-
     for (int t = 0; t < a.taps.count; t++)
     {
         int lo, hi;
         if (!tapRange(a.x0, a.x1, a.width, a.taps.dx[t], lo, hi))
             continue;
+        lo = lo > s0 ? lo : s0;
+        hi = hi < s1 ? hi : s1;
         const ptrdiff_t off = a.lineStart + a.taps.delta[t] + a.x0;
         const WT c = a.taps.weight[t];
         const WT* nb[KC > 0 ? KC : kMaxComponents];
@@ -148,10 +180,79 @@ void smoothGradientRowT(const GradientRowArgs<WT>& a)
                 acc[k][j] += w * nb[k][j];
         }
     }
+}
+
+// The samples [b0, b1) (whole blocks, every tap inside), one register block at a time with the
+// taps inside: the sums stay in registers instead of going through memory at every tap. Each
+// sample sees the taps in the same order as in smoothGradientSpan, so the results are the same.
+template<typename WT, int KC, bool MASK>
+void smoothGradientBlocks(const GradientRowArgs<WT>& a, int b0, int b1)
+{
+    enum { B = kBlockBytes / (int)sizeof(WT) };
+    const int n = a.x1 - a.x0;
+    const ptrdiff_t base = a.lineStart + a.x0;
+    for (int j0 = b0; j0 < b1; j0 += B)
+    {
+        WT cen[KC][B], acc[KC][B], sumW[B];
+        for (int k = 0; k < KC; k++)
+            for (int j = 0; j < B; j++)
+            {
+                cen[k][j] = a.grad[(size_t)k * a.total + base + j0 + j];
+                acc[k][j] = 0;
+            }
+        for (int j = 0; j < B; j++)
+            sumW[j] = 0;
+        for (int t = 0; t < a.taps.count; t++)
+        {
+            const ptrdiff_t off = base + a.taps.delta[t] + j0;
+            const WT c = a.taps.weight[t];
+            const WT* m = MASK ? a.valid + off : nullptr;
+            for (int j = 0; j < B; j++)
+            {
+                WT nb[KC], d2 = 0;
+                for (int k = 0; k < KC; k++)
+                {
+                    nb[k] = a.grad[(size_t)k * a.total + off + j];
+                    const WT e = nb[k] - cen[k][j];
+                    d2 += e * e;
+                }
+                WT w = c * expNeg(d2 * a.negInvTwoSigma2);
+                if (MASK)
+                    w *= m[j];
+                sumW[j] += w;
+                for (int k = 0; k < KC; k++)
+                    acc[k][j] += w * nb[k];
+            }
+        }
+        for (int j = 0; j < B; j++)
+            a.scratch[j0 + j] = sumW[j];
+        for (int k = 0; k < KC; k++)
+            for (int j = 0; j < B; j++)
+                a.scratch[(size_t)(k + 1) * n + j0 + j] = acc[k][j];
+    }
+}
+
+template<typename WT, int KC, bool MASK>
+void smoothGradientRowT(const GradientRowArgs<WT>& a)
+{
+    const int K = KC > 0 ? KC : a.K;
+    const int n = a.x1 - a.x0;
+    for (int j = 0; j < n * (K + 1); j++)
+        a.scratch[j] = 0;
+    int b0, b1;
+    if (KC > 0 && blockedSpan(a.taps, a.x0, a.x1, a.width, kBlockBytes / (int)sizeof(WT), b0, b1))
+    {
+        smoothGradientSpan<WT, KC, MASK>(a, 0, b0);
+        smoothGradientBlocks<WT, (KC > 0 ? KC : 1), MASK>(a, b0, b1);
+        smoothGradientSpan<WT, KC, MASK>(a, b1, n);
+    }
+    else
+        smoothGradientSpan<WT, KC, MASK>(a, 0, n);
+    const WT* sumW = a.scratch;
     for (int k = 0; k < K; k++)
     {
         WT* o = a.out + (size_t)k * a.total + a.lineStart + a.x0;
-        const WT* s = acc[k];
+        const WT* s = a.scratch + (size_t)(k + 1) * n;
         TRI_IVDEP
         for (int j = 0; j < n; j++)
             o[j] = s[j] / sumW[j];
@@ -160,8 +261,10 @@ void smoothGradientRowT(const GradientRowArgs<WT>& a)
 
 // ---- Eqs. 6-9: detail filter against the tilted plane ------------------------------------------
 // CC, DC: compile-time channel count and axis count (0: use a.C, a.D).
+
+// The samples [s0, s1) of the chunk, tap outer and samples inner, accumulated in a.scratch.
 template<typename WT, int CC, int DC, bool MASK>
-void filterDetailRowT(const DetailRowArgs<WT>& a)
+void filterDetailSpan(const DetailRowArgs<WT>& a, int s0, int s1)
 {
     const int C = CC > 0 ? CC : a.C;
     const int D = DC > 0 ? DC : a.D;
@@ -180,14 +283,14 @@ void filterDetailRowT(const DetailRowArgs<WT>& a)
     for (int k = 0; k < C * D; k++)
         grad[k] = a.grad + (size_t)k * a.total + a.lineStart + a.x0;
     const WT* rad = a.radius + a.lineStart + a.x0;
-    for (int j = 0; j < n * (C + 1); j++)
-        a.scratch[j] = 0;
 
     for (int t = 0; t < a.taps.count; t++)
     {
         int lo, hi;
         if (!tapRange(a.x0, a.x1, a.width, a.taps.dx[t], lo, hi))
             continue;
+        lo = lo > s0 ? lo : s0;
+        hi = hi < s1 ? hi : s1;
         const ptrdiff_t off = a.lineStart + a.taps.delta[t] + a.x0;
         const WT cw = a.taps.weight[t];
         const WT ch = a.taps.cheb[t];
@@ -221,11 +324,93 @@ void filterDetailRowT(const DetailRowArgs<WT>& a)
                 acc[c][j] += w * det[c];
         }
     }
+}
+
+// The samples [b0, b1) (whole blocks, every tap inside), one register block at a time with the
+// taps inside, as smoothGradientBlocks; the same results as filterDetailSpan.
+template<typename WT, int CC, int DC, bool MASK>
+void filterDetailBlocks(const DetailRowArgs<WT>& a, int b0, int b1)
+{
+    enum { B = kBlockBytes / (int)sizeof(WT) };
+    const int n = a.x1 - a.x0;
+    const ptrdiff_t base = a.lineStart + a.x0;
+    for (int j0 = b0; j0 < b1; j0 += B)
+    {
+        WT cen[CC][B], grad[CC * DC][B], rad[B], acc[CC][B], sumW[B];
+        for (int c = 0; c < CC; c++)
+            for (int j = 0; j < B; j++)
+            {
+                cen[c][j] = a.src[(size_t)c * a.total + base + j0 + j];
+                acc[c][j] = 0;
+            }
+        for (int k = 0; k < CC * DC; k++)
+            for (int j = 0; j < B; j++)
+                grad[k][j] = a.grad[(size_t)k * a.total + base + j0 + j];
+        for (int j = 0; j < B; j++)
+        {
+            rad[j] = a.radius[base + j0 + j];
+            sumW[j] = 0;
+        }
+        for (int t = 0; t < a.taps.count; t++)
+        {
+            const ptrdiff_t off = base + a.taps.delta[t] + j0;
+            const WT cw = a.taps.weight[t];
+            const WT ch = a.taps.cheb[t];
+            WT z[DC];
+            for (int d = 0; d < DC; d++)
+                z[d] = a.taps.zeta[(size_t)t * DC + d];
+            const WT* m = MASK ? a.valid + off : nullptr;
+            for (int j = 0; j < B; j++)
+            {
+                WT det[CC];
+                WT d2 = 0;
+                for (int c = 0; c < CC; c++)
+                {
+                    WT p = cen[c][j];
+                    for (int d = 0; d < DC; d++)
+                        p += grad[c * DC + d][j] * z[d];
+                    det[c] = a.src[(size_t)c * a.total + off + j] - p;
+                    d2 += det[c] * det[c];
+                }
+                WT w = cw * expNeg(d2 * a.negInvTwoSigma2);
+                w = rad[j] >= ch ? w : (WT)0;
+                if (MASK)
+                    w *= m[j];
+                sumW[j] += w;
+                for (int c = 0; c < CC; c++)
+                    acc[c][j] += w * det[c];
+            }
+        }
+        for (int j = 0; j < B; j++)
+            a.scratch[j0 + j] = sumW[j];
+        for (int c = 0; c < CC; c++)
+            for (int j = 0; j < B; j++)
+                a.scratch[(size_t)(c + 1) * n + j0 + j] = acc[c][j];
+    }
+}
+
+template<typename WT, int CC, int DC, bool MASK>
+void filterDetailRowT(const DetailRowArgs<WT>& a)
+{
+    const int C = CC > 0 ? CC : a.C;
+    const int n = a.x1 - a.x0;
+    for (int j = 0; j < n * (C + 1); j++)
+        a.scratch[j] = 0;
+    int b0, b1;
+    if (CC > 0 && DC > 0 && blockedSpan(a.taps, a.x0, a.x1, a.width, kBlockBytes / (int)sizeof(WT), b0, b1))
+    {
+        filterDetailSpan<WT, CC, DC, MASK>(a, 0, b0);
+        filterDetailBlocks<WT, (CC > 0 ? CC : 1), (DC > 0 ? DC : 1), MASK>(a, b0, b1);
+        filterDetailSpan<WT, CC, DC, MASK>(a, b1, n);
+    }
+    else
+        filterDetailSpan<WT, CC, DC, MASK>(a, 0, n);
+    const WT* sumW = a.scratch;
     for (int c = 0; c < C; c++)
     {
         WT* o = a.out + (size_t)c * a.total + a.lineStart + a.x0;
-        const WT* s = acc[c];
-        const WT* i0 = centre[c];
+        const WT* s = a.scratch + (size_t)(c + 1) * n;
+        const WT* i0 = a.src + (size_t)c * a.total + a.lineStart + a.x0;
         TRI_IVDEP
         for (int j = 0; j < n; j++)
             o[j] = i0[j] + s[j] / sumW[j];
