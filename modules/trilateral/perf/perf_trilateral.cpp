@@ -64,7 +64,7 @@ void expectDenoised(const Scene& s, const Mat& dst)
 typedef tuple<Size, MatType, double> Size_Type_Sigma;
 typedef TestBaseWithParam<Size_Type_Sigma> TrilateralVsBilateral;
 
-// The sizes of the issue plus XGA (1024x768), the size of the speed bar.
+// VGA, 720p and 1080p, and XGA (1024x768): the size of the figures in README.md.
 #define TRILATERAL_PERF_PARAMS Combine(Values(szVGA, szXGA, sz720p, sz1080p), \
                                        Values(CV_8UC1, CV_32FC1, CV_32FC3), \
                                        Values(2.0, 4.0, 8.0))
