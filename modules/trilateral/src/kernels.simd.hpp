@@ -131,6 +131,18 @@ bool blockedSpan(const TapRow<WT>& taps, int x0, int x1, int width, int block, i
     return b1 > b0;
 }
 
+// Writes the sums of the block at j0 where the span loops keep theirs: the weight sum, then the P
+// weighted sums, in planes of n samples of a.scratch.
+template<typename WT, int P, int B>
+TRI_INLINE void storeBlock(WT* scratch, int n, int j0, const WT (&sumW)[B], const WT (&acc)[P][B])
+{
+    for (int j = 0; j < B; j++)
+        scratch[j0 + j] = sumW[j];
+    for (int p = 0; p < P; p++)
+        for (int j = 0; j < B; j++)
+            scratch[(size_t)(p + 1) * n + j0 + j] = acc[p][j];
+}
+
 // ---- Eqs. 4-5: bilateral smoothing of the gradient field ---------------------------------------
 // KC is the compile-time number of components (0: use a.K).
 
@@ -224,11 +236,7 @@ void smoothGradientBlocks(const GradientRowArgs<WT>& a, int b0, int b1)
                     acc[k][j] += w * nb[k];
             }
         }
-        for (int j = 0; j < B; j++)
-            a.scratch[j0 + j] = sumW[j];
-        for (int k = 0; k < KC; k++)
-            for (int j = 0; j < B; j++)
-                a.scratch[(size_t)(k + 1) * n + j0 + j] = acc[k][j];
+        storeBlock<WT, KC, B>(a.scratch, n, j0, sumW, acc);
     }
 }
 
@@ -381,11 +389,7 @@ void filterDetailBlocks(const DetailRowArgs<WT>& a, int b0, int b1)
                     acc[c][j] += w * det[c];
             }
         }
-        for (int j = 0; j < B; j++)
-            a.scratch[j0 + j] = sumW[j];
-        for (int c = 0; c < CC; c++)
-            for (int j = 0; j < B; j++)
-                a.scratch[(size_t)(c + 1) * n + j0 + j] = acc[c][j];
+        storeBlock<WT, CC, B>(a.scratch, n, j0, sumW, acc);
     }
 }
 
