@@ -3,8 +3,8 @@
 // of this distribution and at http://opencv.org/license.html.
 
 // The module against the brute-force transcription of the equations in test_reference.hpp:
-// stage by stage and end to end, on small seeded random signals of every supported depth,
-// channel count and dimensionality, for several sigmas.
+// stage by stage and end to end, on small seeded random signals (white noise, and smooth ones) of
+// every supported depth, channel count and dimensionality, for several sigmas.
 
 #include "test_precomp.hpp"
 #include "test_reference.hpp"
@@ -23,6 +23,40 @@ Mat randomSignal(const std::vector<int>& sizes, int type, uint64 seed)
     else
         rng.fill(m, RNG::UNIFORM, -1.0, 1.0);
     return m;
+}
+
+/** A smooth signal with a little noise: waves along every axis, a phase per channel. Its
+gradients change slowly, so the adaptive regions span most of the window and every tap of the
+detail filter carries weight (on white noise they collapse to the centre sample). */
+Mat smoothSignal(const std::vector<int>& sizes, int type, uint64 seed)
+{
+    Mat m((int)sizes.size(), sizes.data(), CV_MAKETYPE(CV_64F, CV_MAT_CN(type)));
+    RNG rng(seed);
+    const int D = (int)sizes.size(), C = m.channels();
+    double* v = m.ptr<double>();
+    for (size_t i = 0; i < m.total(); i++)
+    {
+        size_t rest = i;
+        double wave[4] = {0, 0, 0, 0};
+        for (int d = D - 1; d >= 0; d--)
+        {
+            const double x = (double)(rest % sizes[d]);
+            rest /= sizes[d];
+            for (int c = 0; c < C; c++)
+                wave[c] += std::sin(0.2 * (d + 1) * x + c);
+        }
+        for (int c = 0; c < C; c++)
+            v[i * C + c] = wave[c] / D + rng.uniform(-0.05, 0.05);   // in [-1.05, 1.05]
+    }
+    const int depth = CV_MAT_DEPTH(type);
+    Mat out;
+    if (depth == CV_8U)
+        m.convertTo(out, type, 120, 128);
+    else if (depth == CV_16U)
+        m.convertTo(out, type, 30000, 32768);
+    else
+        m.convertTo(out, type);
+    return out;
 }
 
 double signalRange(const Mat& m)
@@ -50,20 +84,30 @@ struct Case
     std::vector<int> sizes;
     int type;
     double sigma;
+    bool smooth;   //!< smoothSignal instead of randomSignal
 };
+
+Mat caseSignal(const Case& c, uint64 seed)
+{
+    return c.smooth ? smoothSignal(c.sizes, c.type, seed) : randomSignal(c.sizes, c.type, seed);
+}
 
 std::string describe(const Case& c)
 {
     std::string s = typeToString(c.type) + " ";
     for (size_t i = 0; i < c.sizes.size(); i++)
         s += (i ? "x" : "") + std::to_string(c.sizes[i]);
-    return s + " sigma " + std::to_string(c.sigma);
+    return s + " sigma " + std::to_string(c.sigma) + (c.smooth ? " smooth" : "");
 }
 
 std::vector<Case> cases()
 {
     std::vector<Case> out;
-    const std::vector<std::vector<int> > shapes = {{1, 41}, {37, 1}, {11, 13}, {5, 6, 7}};
+    // White noise, and smooth signals long enough along the innermost axis for the kernels'
+    // register blocks (which need the window and a whole block inside a line) in 2-D and 3-D.
+    const std::vector<std::pair<std::vector<int>, bool> > shapes = {
+        {{1, 41}, false}, {{37, 1}, false}, {{11, 13}, false}, {{5, 6, 7}, false},
+        {{6, 44}, true}, {{3, 4, 36}, true}};
     const int depths[] = {CV_8U, CV_16U, CV_32F, CV_64F};
     const double sigmas[] = {0.8, 1.5, 3.0};
     int i = 0;
@@ -72,10 +116,10 @@ std::vector<Case> cases()
             for (int cn = 1; cn <= 4; cn++)
             {
                 // Every shape, depth and channel count; the sigmas rotate to keep the run short.
-                out.push_back(Case{s, CV_MAKETYPE(d, cn), sigmas[i % 3]});
+                out.push_back(Case{s.first, CV_MAKETYPE(d, cn), sigmas[i % 3], s.second});
                 i++;
             }
-    out.push_back(Case{{9, 10}, CV_32FC1, 5.0});   // window larger than the signal
+    out.push_back(Case{{9, 10}, CV_32FC1, 5.0, false});   // window larger than the signal
     return out;
 }
 
@@ -84,7 +128,7 @@ TEST(Trilateral_Reference, stages_match_transcription)
     for (const Case& c : cases())
     {
         SCOPED_TRACE(describe(c));
-        const Mat src = randomSignal(c.sizes, c.type, 1234 + c.type);
+        const Mat src = caseSignal(c, 1234 + c.type);
         const ref::Signal s = ref::fromMat(src);
         const double range = signalRange(src);
         const int C = src.channels(), D = s.D(), K = C * D;
@@ -139,7 +183,7 @@ TEST(Trilateral_Reference, filter_matches_transcription)
     for (const Case& c : cases())
     {
         SCOPED_TRACE(describe(c));
-        const Mat src = randomSignal(c.sizes, c.type, 99 + c.type);
+        const Mat src = caseSignal(c, 99 + c.type);
         const ref::Result want = ref::trilateral(ref::fromMat(src), c.sigma, 0.15);
         Mat dst;
         trilateralFilter(src, dst, c.sigma, 0.15, TRILATERAL_TUNING_PAPER);
