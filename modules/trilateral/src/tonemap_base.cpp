@@ -46,17 +46,22 @@ float minmod(float a, float b, float c)
 borders): each sample is the mean of the values of its cell that lie within `range` of the cell's
 median. A plain average would put a sample of intermediate value on every edge, and the
 forward-difference gradient on both sides of it would then be half the step: close enough to the
-gradient range to tilt the neighbours' planes towards the other side. */
-void reduceRobust(const Mat& src, Mat& dst, int factor, double range)
+gradient range to tilt the neighbours' planes towards the other side.
+
+The values more than `range` above and below the median go to `minority` (CV_32FC4: mean above,
+share of the cell above, mean below, share below; a share of 0 has a mean of 0). */
+void reduceRobust(const Mat& src, Mat& dst, Mat& minority, int factor, double range)
 {
     const int W = src.cols, H = src.rows;
     dst.create((H + factor - 1) / factor, (W + factor - 1) / factor, CV_32FC1);
+    minority.create(dst.size(), CV_32FC4);
     parallel_for_(Range(0, dst.rows), [&](const Range& rows) {
         std::vector<float> cell;
         for (int i = rows.start; i < rows.end; i++)
         {
             const int y0 = i * factor, y1 = std::min(H, y0 + factor);
             float* out = dst.ptr<float>(i);
+            Vec4f* mino = minority.ptr<Vec4f>(i);
             for (int j = 0; j < dst.cols; j++)
             {
                 const int x0 = j * factor, x1 = std::min(W, x0 + factor);
@@ -69,15 +74,30 @@ void reduceRobust(const Mat& src, Mat& dst, int factor, double range)
                 const size_t mid = cell.size() / 2;
                 std::nth_element(cell.begin(), cell.begin() + (ptrdiff_t)mid, cell.end());
                 const float median = cell[mid];
-                double sum = 0;
-                int n = 0;
+                double sum = 0, sumAbove = 0, sumBelow = 0;
+                int n = 0, nAbove = 0, nBelow = 0;
                 for (float v : cell)
-                    if (std::abs(v - median) <= range)
+                {
+                    if (v - median > range)
+                    {
+                        sumAbove += v;
+                        nAbove++;
+                    }
+                    else if (median - v > range)
+                    {
+                        sumBelow += v;
+                        nBelow++;
+                    }
+                    else
                     {
                         sum += v;
                         n++;
                     }
+                }
                 out[j] = (float)(sum / n);   // n >= 1: the median itself
+                const double count = (double)cell.size();
+                mino[j] = Vec4f(nAbove ? (float)(sumAbove / nAbove) : 0.f, (float)(nAbove / count),
+                                nBelow ? (float)(sumBelow / nBelow) : 0.f, (float)(nBelow / count));
             }
         }
     });
@@ -124,11 +144,12 @@ Mat planeSlopes(const Mat& gtheta, Size size)
 
 } // namespace
 
-void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& guide, int factor, Mat& base,
-                          double sigmaRange, double selfWeight)
+void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& lowMinority, const Mat& guide,
+                          int factor, Mat& base, double sigmaRange, double selfWeight)
 {
-    CV_Assert(lowBase.type() == CV_32FC1 && lowSlopes.type() == CV_32FC2 && guide.type() == CV_32FC1);
-    CV_Assert(lowBase.size() == lowSlopes.size());
+    CV_Assert(lowBase.type() == CV_32FC1 && lowSlopes.type() == CV_32FC2 && lowMinority.type() == CV_32FC4 &&
+              guide.type() == CV_32FC1);
+    CV_Assert(lowBase.size() == lowSlopes.size() && lowBase.size() == lowMinority.size());
     const int W = guide.cols, H = guide.rows, w = lowBase.cols, h = lowBase.rows;
     CV_Assert(w == (W + factor - 1) / factor && h == (H + factor - 1) / factor);
 
@@ -158,7 +179,7 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& g
     const float self = (float)selfWeight;
     // Rows are independent: the result does not depend on the number of threads.
     parallel_for_(Range(0, H), [&](const Range& rows) {
-        std::vector<float> plane(W), weight(W), accW(W), accP(W);
+        std::vector<float> plane(W), weight(W), above(W), below(W), accW(W), accP(W);
         for (int y = rows.start; y < rows.end; y++)
         {
             const double v = (y - 0.5 * (factor - 1)) / factor;
@@ -179,6 +200,7 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& g
                 const float dv = (float)((y - cellCentre(i, factor, H)) / factor);
                 const float* B = lowBase.ptr<float>(i);
                 const Vec2f* S = lowSlopes.ptr<Vec2f>(i);
+                const Vec4f* M = lowMinority.ptr<Vec4f>(i);
                 for (int b = 0; b < 4; b++)
                 {
                     const int* idx = &colIndex[(size_t)b * W];
@@ -188,16 +210,24 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& g
                     {
                         const int j = idx[x];
                         const float p = B[j] + S[j][0] * du[x] + S[j][1] * dv;
-                        const float d = L[x] - p;
+                        const float d = L[x] - p, da = L[x] - M[j][0], db = L[x] - M[j][2];
                         plane[x] = p;
                         weight[x] = d * d * negInv;
+                        above[x] = da * da * negInv;
+                        below[x] = db * db * negInv;
                     }
                     hal::exp32f(weight.data(), weight.data(), W);
+                    hal::exp32f(above.data(), above.data(), W);
+                    hal::exp32f(below.data(), below.data(), W);
                     for (int x = 0; x < W; x++)
                     {
-                        const float wgt = wv[a] * cw[x] * weight[x];
-                        accW[x] += wgt;
-                        accP[x] += wgt * plane[x];
+                        // The plane speaks for the cell's majority, each minority sample for its share.
+                        const Vec4f& m = M[idx[x]];
+                        const float sw = wv[a] * cw[x];
+                        const float wp = sw * (1.f - m[1] - m[3]) * weight[x];
+                        const float wa = sw * m[1] * above[x], wb = sw * m[3] * below[x];
+                        accW[x] += wp + wa + wb;
+                        accP[x] += wp * plane[x] + wa * m[0] + wb * m[2];
                     }
                 }
             }
@@ -215,9 +245,9 @@ int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta,
     const int64 t0 = getTickCount();
     // An integer factor keeps the cells square and aligned with the pixels.
     const int factor = std::max(1, cvRound(sigmaSpace / kReducedSigma));
-    Mat lowLum;
+    Mat lowLum, lowMinority;
     if (factor > 1)
-        reduceRobust(logLum, lowLum, factor, sigmaRange);
+        reduceRobust(logLum, lowLum, lowMinority, factor, sigmaRange);
     else
         lowLum = logLum;
     const double sigma = sigmaSpace / factor;
@@ -245,7 +275,7 @@ int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta,
     const int64 t1 = getTickCount();
     // The centre tap's share of the full-resolution filter's domain weights.
     const double selfWeight = 1.0 / (2.0 * CV_PI * sigmaSpace * sigmaSpace);
-    upsampleTiltedPlanes(lowBase, slopes, logLum, factor, base, sigmaRange, selfWeight);
+    upsampleTiltedPlanes(lowBase, slopes, lowMinority, logLum, factor, base, sigmaRange, selfWeight);
     upsampleMs = msSince(t1);
     return factor;
 }

@@ -31,16 +31,22 @@ void bilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double sigma
 /** Brings a reduced-resolution trilateral result back to the size of `guide`: every reduced
 sample's plane is evaluated at the pixel, weighted by a cubic B-spline of the distance and a range
 Gaussian of guide - plane; the pixel's own value takes part with `selfWeight` (the spatial
-weights of the planes sum to 1).
+weights of the planes sum to 1). A cell's plane stands for the share of its pixels within
+sigmaRange of the cell's median; the values above and below take part as flat samples with their
+own shares, so that a structure narrower than a cell, or the narrow side of an edge crossing it,
+has samples of its own level (without them it takes the far side's plane: a rim one or two pixels
+wide along thin branches against the sky).
 
 @param lowBase CV_32FC1 reduced-resolution base, one sample per cell of factor x factor pixels.
 @param lowSlopes CV_32FC2 tilt (d/dx, d/dy) per reduced sample, in log units per reduced sample.
+@param lowMinority CV_32FC4 per cell: mean and share of the values more than sigmaRange above the
+cell's median, mean and share of those more than sigmaRange below it.
 @param guide CV_32FC1 full-resolution log luminance.
 @param factor reduction factor (cell size in pixels).
 @param base CV_32FC1 output of the guide's size.
 */
-void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& guide, int factor, Mat& base,
-                          double sigmaRange, double selfWeight);
+void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& lowMinority, const Mat& guide,
+                          int factor, Mat& base, double sigmaRange, double selfWeight);
 
 }}} // namespace cv::trilateral::impl
 

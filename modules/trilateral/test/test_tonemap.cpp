@@ -385,6 +385,35 @@ TEST(Trilateral_Tonemap, base_follows_ramps_and_steps)
     }
 }
 
+// sigmaRange splits base from detail also for structures narrower than the reduced cells (7 pixels
+// here): a 2-pixel line that stands out by a decade, more than sigmaRange, takes part of its step
+// into the base, as in a full-resolution range filter (the bilateral base takes 0.19 decades here);
+// a line of 0.2 decades is texture and stays in the detail. The base does not spread beside the line.
+TEST(Trilateral_Tonemap, thin_structures_follow_the_range_scale)
+{
+    for (float level : { -1.f, 1.f, 0.2f })
+    {
+        Mat l(256, 256, CV_32FC1, Scalar::all(0));
+        l(Rect(128, 0, 2, 256)).setTo(level);
+        l(Rect(0, 0, 64, 256)).setTo(-3.f);   // a dark region, so that the base is compressed
+        Mat lin, dst, base;
+        exp(l * std::log(10.0), lin);
+        Ptr<TonemapTrilateral> t = createTonemapTrilateral(2.2f, 4.f, 0.7f, 21.f);
+        t->process(lin, dst);
+        t->getBaseLayer(base);
+        const float background = base.at<float>(128, 100);
+        const float line = base.at<float>(128, 128) - background;
+        const float beside = base.at<float>(128, 122) - background;
+        if (std::abs(level) > t->getSigmaRange())
+        {
+            EXPECT_GT(line / level, 0.3f) << "level " << level;
+            EXPECT_LT(std::abs(beside), 0.03f) << "level " << level;
+        }
+        else
+            EXPECT_LT(std::abs(line), 0.02f) << "level " << level;
+    }
+}
+
 /** Illumination recovered by the base layer of the synthetic scene: RMS error, and the halo
 measure, the largest error of the column means in a band of 80 pixels around the step (an error
 that is the same along the edge, so that it shows as a band in the picture). */

@@ -74,11 +74,18 @@ luminance of its \f$f \times f\f$ cell over the values within \f$\sigma_s\f$ of 
 median, so that no sample mixes the two sides of an edge. The trilateral filter's result is brought
 back to full resolution through its own model: every reduced sample j contributes its tilted
 plane \f$P_j(x) = B_j + g_j\cdot(x - x_j)\f$, evaluated at the pixel x and weighted by a cubic
-B-spline of the distance (the 4 x 4 nearest samples) and by
-\f$\exp(-(\ell(x) - P_j(x))^2 / 2\sigma_s^2)\f$, in the manner of joint bilateral upsampling
-@cite Kopf2007 ; the pixel's own value takes part with the weight of the centre tap of the
+B-spline of the distance (the 4 x 4 nearest samples), by the share of its cell's pixels within
+\f$\sigma_s\f$ of the median, and by \f$\exp(-(\ell(x) - P_j(x))^2 / 2\sigma_s^2)\f$, in the
+manner of joint bilateral upsampling @cite Kopf2007 . The pixels of the cell more than
+\f$\sigma_s\f$ above the median, and those more than \f$\sigma_s\f$ below it, take part as two
+more, flat samples: their mean, weighted by their share of the cell, the same B-spline and the
+same range Gaussian. A structure narrower than a cell that stands out by more than
+\f$\sigma_s\f$ (a branch against the sky, the lead of a stained-glass window) is thereby split
+by the range scale like any other step, part of it into the base, as a full-resolution range filter
+would; without these samples it would have no sample of its own level and would stay in the
+detail at full contrast. The pixel's own value takes part with the weight of the centre tap of the
 full-resolution filter, \f$1/(2\pi\sigma_{c\theta}^2)\f$, so that a pixel unlike every nearby
-plane stays its own base. The tilt \f$g_j\f$ is \f$G_\theta\f$ limited along each axis by the
+sample stays its own base. The tilt \f$g_j\f$ is \f$G_\theta\f$ limited along each axis by the
 \f$G_\theta\f$ of the two neighbours (minmod): next to a step the forward difference holds the
 step, and such a plane would reach across the edge. Ramps are therefore reproduced exactly, and an
 edge of the base falls where the pixels change, so the upsampling adds no halo. With
