@@ -173,13 +173,30 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
             colOffset[(size_t)k * W + x] = inside ? (float)((x - cellCentre(j, factor, W)) / factor) : 0.f;
         }
     }
+    // Per tap column: the runs of pixels that read the same reduced column, so that the minority
+    // samples are evaluated only where a cell has some (roughly 10% to 60% of the cells of a
+    // photograph).
+    struct Run
+    {
+        int x0, x1, j;
+    };
+    std::vector<Run> runs[4];
+    for (int k = 0; k < 4; k++)
+    {
+        const int* idx = &colIndex[(size_t)k * W];
+        for (int x0 = 0, x1; x0 < W; x0 = x1)
+        {
+            for (x1 = x0 + 1; x1 < W && idx[x1] == idx[x0]; x1++) {}
+            runs[k].push_back({ x0, x1, idx[x0] });
+        }
+    }
 
     base.create(H, W, CV_32FC1);
     const float negInv = (float)(-1.0 / (2.0 * sigmaRange * sigmaRange));
     const float self = (float)selfWeight;
     // Rows are independent: the result does not depend on the number of threads.
     parallel_for_(Range(0, H), [&](const Range& rows) {
-        std::vector<float> plane(W), weight(W), above(W), below(W), accW(W), accP(W);
+        std::vector<float> plane(W), weight(W), minority(2 * (size_t)W), accW(W), accP(W);
         for (int y = rows.start; y < rows.end; y++)
         {
             const double v = (y - 0.5 * (factor - 1)) / factor;
@@ -210,24 +227,46 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
                     {
                         const int j = idx[x];
                         const float p = B[j] + S[j][0] * du[x] + S[j][1] * dv;
-                        const float d = L[x] - p, da = L[x] - M[j][0], db = L[x] - M[j][2];
+                        const float d = L[x] - p;
                         plane[x] = p;
                         weight[x] = d * d * negInv;
-                        above[x] = da * da * negInv;
-                        below[x] = db * db * negInv;
                     }
                     hal::exp32f(weight.data(), weight.data(), W);
-                    hal::exp32f(above.data(), above.data(), W);
-                    hal::exp32f(below.data(), below.data(), W);
+                    // The plane speaks for the cell's majority, each minority sample for its share.
                     for (int x = 0; x < W; x++)
                     {
-                        // The plane speaks for the cell's majority, each minority sample for its share.
                         const Vec4f& m = M[idx[x]];
-                        const float sw = wv[a] * cw[x];
-                        const float wp = sw * (1.f - m[1] - m[3]) * weight[x];
-                        const float wa = sw * m[1] * above[x], wb = sw * m[3] * below[x];
-                        accW[x] += wp + wa + wb;
-                        accP[x] += wp * plane[x] + wa * m[0] + wb * m[2];
+                        const float wp = wv[a] * cw[x] * (1.f - m[1] - m[3]) * weight[x];
+                        accW[x] += wp;
+                        accP[x] += wp * plane[x];
+                    }
+                    int n = 0;
+                    for (const Run& r : runs[b])
+                    {
+                        const Vec4f& m = M[r.j];
+                        if (m[1] == 0.f && m[3] == 0.f)
+                            continue;
+                        for (int x = r.x0; x < r.x1; x++)
+                        {
+                            const float da = L[x] - m[0], db = L[x] - m[2];
+                            minority[n++] = da * da * negInv;
+                            minority[n++] = db * db * negInv;
+                        }
+                    }
+                    hal::exp32f(minority.data(), minority.data(), n);
+                    n = 0;
+                    for (const Run& r : runs[b])
+                    {
+                        const Vec4f& m = M[r.j];
+                        if (m[1] == 0.f && m[3] == 0.f)
+                            continue;
+                        for (int x = r.x0; x < r.x1; x++, n += 2)
+                        {
+                            const float sw = wv[a] * cw[x];
+                            const float wa = sw * m[1] * minority[n], wb = sw * m[3] * minority[n + 1];
+                            accW[x] += wa + wb;
+                            accP[x] += wa * m[0] + wb * m[2];
+                        }
                     }
                 }
             }
