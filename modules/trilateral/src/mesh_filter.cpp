@@ -314,8 +314,7 @@ public:
 
     void read(const FileNode& fn) CV_OVERRIDE
     {
-        const FileNode name = fn["name"];
-        CV_Assert(name.isString() && (String)name == getDefaultName());
+        checkStoredName(fn, getDefaultName(), "TrilateralMeshFilter");
         // Through the setters, so that a bad file is reported like a bad argument.
         setSigmaSpace((double)fn["sigmaSpace"]);
         setBeta((double)fn["beta"]);
@@ -330,7 +329,8 @@ public:
         setFitTangentWeight((double)fn["fitTangentWeight"]);
     }
 
-    String getDefaultName() const CV_OVERRIDE { return "trilateral.TrilateralMeshFilter"; }
+    // A valid FileStorage key, so that Algorithm::save() works (it writes the object under this name).
+    String getDefaultName() const CV_OVERRIDE { return "opencv_trilateral_TrilateralMeshFilter"; }
 
 private:
     double sigmaSpace_ = 0, beta_ = 0.15;
@@ -362,6 +362,8 @@ void trilateralMeshFilter(InputArray vertices, InputArray faces, OutputArray dst
     mesh::run(vertices, faces, dst, normals, dstNormals, sigmaSpace, 0.15, TRILATERAL_TUNING_NOISE_AWARE, solver, -1,
               TrilateralMeshParams());
 }
+
+Ptr<TrilateralMeshFilter> TrilateralMeshFilter::create() { return createTrilateralMeshFilter(); }
 
 Ptr<TrilateralMeshFilter> createTrilateralMeshFilter(double sigmaSpace, int solver, int iterations)
 {

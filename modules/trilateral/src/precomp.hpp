@@ -15,4 +15,20 @@
 #include <limits>
 #include <vector>
 
+namespace cv {
+namespace trilateral {
+
+/** Checks the "name" entry that the classes' write() stores. Names are valid FileStorage keys
+(Algorithm::save() writes the object under getDefaultName()); the dotted names that earlier
+versions wrote ("trilateral.TrilateralFilter") are read too. */
+inline void checkStoredName(const FileNode& fn, const String& defaultName, const String& className)
+{
+    const FileNode name = fn["name"];
+    if (!name.isString() || ((String)name != defaultName && (String)name != "trilateral." + className))
+        CV_Error_(Error::StsBadArg, ("the file node is not a %s: its 'name' entry must be '%s'",
+                                     className.c_str(), defaultName.c_str()));
+}
+
+}} // namespace cv::trilateral
+
 #endif

@@ -247,8 +247,7 @@ public:
 
     void read(const FileNode& fn) CV_OVERRIDE
     {
-        const FileNode name = fn["name"];
-        CV_Assert(name.isString() && (String)name == getDefaultName());
+        checkStoredName(fn, getDefaultName(), "TonemapTrilateral");
         // Through the setters, so that a bad file is reported like a bad argument; an absent
         // entry keeps the current value.
         if (!fn["gamma"].empty())
@@ -267,7 +266,8 @@ public:
             setBaseFilter((int)fn["baseFilter"]);
     }
 
-    String getDefaultName() const CV_OVERRIDE { return "trilateral.TonemapTrilateral"; }
+    // A valid FileStorage key, so that Algorithm::save() works (it writes the object under this name).
+    String getDefaultName() const CV_OVERRIDE { return "opencv_trilateral_TonemapTrilateral"; }
 
 private:
     void addStage(const char* name, int64 t0)
@@ -379,6 +379,8 @@ private:
 };
 
 } // namespace
+
+Ptr<TonemapTrilateral> TonemapTrilateral::create() { return createTonemapTrilateral(); }
 
 Ptr<TonemapTrilateral> createTonemapTrilateral(float gamma, float contrast, float saturation, float sigmaSpace,
                                                float beta)

@@ -217,8 +217,7 @@ public:
 
     void read(const FileNode& fn) CV_OVERRIDE
     {
-        const FileNode name = fn["name"];
-        CV_Assert(name.isString() && (String)name == getDefaultName());
+        checkStoredName(fn, getDefaultName(), "TrilateralFilter");
         // Through the setters, so that a bad file is reported like a bad argument.
         setSigmaSpace((double)fn["sigmaSpace"]);
         setBeta((double)fn["beta"]);
@@ -229,7 +228,8 @@ public:
         setMaxRegionLevel(fn["maxRegionLevel"].empty() ? -1 : (int)fn["maxRegionLevel"]);
     }
 
-    String getDefaultName() const CV_OVERRIDE { return "trilateral.TrilateralFilter"; }
+    // A valid FileStorage key, so that Algorithm::save() works (it writes the object under this name).
+    String getDefaultName() const CV_OVERRIDE { return "opencv_trilateral_TrilateralFilter"; }
 
 private:
     static void checkOverride(double v, const char* name)
@@ -253,6 +253,8 @@ private:
 };
 
 } // namespace
+
+Ptr<TrilateralFilter> TrilateralFilter::create() { return createTrilateralFilter(); }
 
 Ptr<TrilateralFilter> createTrilateralFilter(double sigmaSpace, double beta, int tuning)
 {

@@ -119,7 +119,7 @@ TEST(Trilateral_Algorithm, write_read_round_trip)
     EXPECT_EQ(g->getRegionThreshold(), 0.125);
     EXPECT_EQ(g->getSigmaRange(), 2.0);
     EXPECT_EQ(g->getMaxRegionLevel(), 3);
-    EXPECT_EQ(g->getDefaultName(), "trilateral.TrilateralFilter");
+    EXPECT_EQ(g->getDefaultName(), "opencv_trilateral_TrilateralFilter");
 }
 
 TEST(Trilateral_Algorithm, noise_estimate)

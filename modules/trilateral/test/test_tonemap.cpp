@@ -309,7 +309,7 @@ TEST(Trilateral_Tonemap, defaults_and_reporting)
     EXPECT_EQ(t->getBeta(), 0.15f);
     EXPECT_EQ(t->getSigmaRange(), 0.4f);
     EXPECT_EQ(t->getBaseFilter(), (int)TONEMAP_BASE_TRILATERAL);
-    EXPECT_EQ(t->getDefaultName(), "trilateral.TonemapTrilateral");
+    EXPECT_EQ(t->getDefaultName(), "opencv_trilateral_TonemapTrilateral");
     Mat base;
     t->getBaseLayer(base);
     EXPECT_TRUE(base.empty());

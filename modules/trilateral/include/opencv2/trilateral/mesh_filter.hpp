@@ -315,6 +315,10 @@ public:
     without one). For the closed form, the normalised sum of \f$N_{V,out}\f$ over the face's
     vertices. Empty before the first call or when no iteration ran. */
     CV_WRAP virtual void getFilteredFaceNormals(OutputArray faceNormals) const = 0;
+
+    /** @brief A filter with the default parameters of createTrilateralMeshFilter; what
+    `cv::Algorithm::load<cv::trilateral::TrilateralMeshFilter>(filename)` creates before reading. */
+    static Ptr<TrilateralMeshFilter> create();
 };
 
 /** @brief Creates a TrilateralMeshFilter.

@@ -159,6 +159,10 @@ public:
     with colour and gamma). */
     CV_WRAP virtual void getStageTimes(CV_OUT std::vector<String>& names,
                                        CV_OUT std::vector<double>& milliseconds) const = 0;
+
+    /** @brief A tone mapper with the default parameters of createTonemapTrilateral; what
+    `cv::Algorithm::load<cv::trilateral::TonemapTrilateral>(filename)` creates before reading. */
+    static Ptr<TonemapTrilateral> create();
 };
 
 /** @brief Creates a TonemapTrilateral.

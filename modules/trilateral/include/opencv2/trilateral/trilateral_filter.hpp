@@ -189,6 +189,10 @@ public:
     /** @brief Half-width in samples of the adaptive region of every sample of the last call: same size
     as the input signal, CV_32SC1; -1 where the input sample was not finite. */
     CV_WRAP virtual void getRegionRadius(OutputArray radius) const = 0;
+
+    /** @brief A filter with the default parameters of createTrilateralFilter; what
+    `cv::Algorithm::load<cv::trilateral::TrilateralFilter>(filename)` creates before reading. */
+    static Ptr<TrilateralFilter> create();
 };
 
 /** @brief Creates a TrilateralFilter.
