@@ -4,6 +4,7 @@
 set(TRILATERAL_SHARED_DIR "${CMAKE_CURRENT_LIST_DIR}/../../../shared" CACHE PATH
     "Folder with the evaluation data (data/hdr, data/mesh); tests that need it are skipped when absent")
 include("${CMAKE_CURRENT_LIST_DIR}/cmake/kernel_isa_flags.cmake")
+include("${CMAKE_CURRENT_LIST_DIR}/cmake/ceres_link.cmake")
 trilateral_set_kernel_isa_flags("${CMAKE_CURRENT_LIST_DIR}/src")
 
 if(COMMAND ocv_define_module)
@@ -14,7 +15,8 @@ if(COMMAND ocv_define_module)
   # Optional: the Ceres solver for the mesh filter's least-squares vertex update.
   find_package(Ceres QUIET)
   if(Ceres_FOUND)
-    ocv_target_link_libraries(${the_module} PRIVATE Ceres::ceres)
+    trilateral_ceres_target(trilateral_ceres)   # cmake/ceres_link.cmake: Debian's shared libceres
+    ocv_target_link_libraries(${the_module} PRIVATE ${trilateral_ceres})
     ocv_target_compile_definitions(${the_module} PRIVATE HAVE_CERES)
   else()
     message(STATUS "trilateral: Ceres not found, the mesh filter's Ceres vertex update is disabled (Debian: libceres-dev)")
@@ -27,26 +29,87 @@ if(COMMAND ocv_define_module)
   return()
 endif()
 
+
+# --- Standalone: the library, its install rules, and its CMake and pkg-config packages. ---------
+# Also works on its own, from a parent project's add_subdirectory(<repo>/modules/trilateral).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include("${CMAKE_CURRENT_LIST_DIR}/cmake/version.cmake")
+if(NOT TARGET opencv_photo)
+  find_package(OpenCV 4.5 REQUIRED COMPONENTS core imgproc photo)
+endif()
+option(OPENCV_TRILATERAL_INSTALL "Install the trilateral library, headers and packages" ON)
+
 file(GLOB trilateral_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/src/*.cpp")
 file(GLOB trilateral_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/include/opencv2/*.hpp"
                              "${CMAKE_CURRENT_LIST_DIR}/include/opencv2/trilateral/*.hpp")
 add_library(opencv_trilateral SHARED ${trilateral_sources} ${trilateral_headers})
+add_library(opencv_trilateral::opencv_trilateral ALIAS opencv_trilateral)
 target_include_directories(opencv_trilateral
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}/include> $<INSTALL_INTERFACE:include/opencv4>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/opencv4>
   PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src)
 target_link_libraries(opencv_trilateral PUBLIC opencv_core opencv_imgproc opencv_photo)
+target_compile_features(opencv_trilateral PRIVATE cxx_std_17)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(opencv_trilateral PRIVATE -Wall -Wextra)
+endif()
 # As in OpenCV's own modules: CV_EXPORTS marks the public API, everything else is hidden.
 target_compile_definitions(opencv_trilateral PRIVATE CVAPI_EXPORTS)
+# Named like OpenCV's modules (and like this module in OpenCV's build): libopencv_trilateral.so.4.6.0
+# with the soname libopencv_trilateral.so.406 for OpenCV 4.6, since its ABI is that of the OpenCV
+# it is built against (cv::Mat, cv::Ptr, cv::Algorithm in its interface).
+string(LENGTH "${OpenCV_VERSION_MINOR}" minor_digits)
+set(minor_2digits "${OpenCV_VERSION_MINOR}")
+if(minor_digits EQUAL 1)
+  set(minor_2digits "0${OpenCV_VERSION_MINOR}")
+endif()
 set_target_properties(opencv_trilateral PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  VERSION "${OpenCV_VERSION_MAJOR}.${OpenCV_VERSION_MINOR}.${OpenCV_VERSION_PATCH}"
+  SOVERSION "${OpenCV_VERSION_MAJOR}${minor_2digits}")
 # Optional: the Ceres solver for the mesh filter's least-squares vertex update.
 find_package(Ceres QUIET)
 if(Ceres_FOUND)
-  target_link_libraries(opencv_trilateral PRIVATE Ceres::ceres)
+  trilateral_ceres_target(trilateral_ceres)   # cmake/ceres_link.cmake: Debian's shared libceres
+  target_link_libraries(opencv_trilateral PRIVATE ${trilateral_ceres})
   target_compile_definitions(opencv_trilateral PRIVATE HAVE_CERES)
 else()
   message(STATUS "trilateral: Ceres not found, the mesh filter's Ceres vertex update is disabled (Debian: libceres-dev)")
 endif()
-install(TARGETS opencv_trilateral LIBRARY DESTINATION lib ARCHIVE DESTINATION lib)
-install(DIRECTORY "${CMAKE_CURRENT_LIST_DIR}/include/opencv2" DESTINATION include/opencv4)
+
+if(OPENCV_TRILATERAL_INSTALL)
+  set(config_dir "${CMAKE_INSTALL_LIBDIR}/cmake/opencv_trilateral")
+  install(TARGETS opencv_trilateral EXPORT opencv_trilateralTargets
+    LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+  install(DIRECTORY "${CMAKE_CURRENT_LIST_DIR}/include/opencv2" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/opencv4")
+  # find_package(opencv_trilateral CONFIG) -> opencv_trilateral::opencv_trilateral
+  install(EXPORT opencv_trilateralTargets NAMESPACE opencv_trilateral:: DESTINATION "${config_dir}")
+  set(OPENCV_TRILATERAL_OPENCV_VERSION "${OpenCV_VERSION_MAJOR}.${OpenCV_VERSION_MINOR}")
+  configure_package_config_file("${CMAKE_CURRENT_LIST_DIR}/cmake/opencv_trilateralConfig.cmake.in"
+    "${CMAKE_CURRENT_BINARY_DIR}/opencv_trilateralConfig.cmake" INSTALL_DESTINATION "${config_dir}")
+  write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/opencv_trilateralConfigVersion.cmake"
+    VERSION "${OPENCV_TRILATERAL_VERSION}" COMPATIBILITY SameMinorVersion)
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/opencv_trilateralConfig.cmake"
+                "${CMAKE_CURRENT_BINARY_DIR}/opencv_trilateralConfigVersion.cmake" DESTINATION "${config_dir}")
+  # pkg-config --cflags --libs opencv_trilateral; relocatable (paths relative to the .pc file).
+  set(pc_dir "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+    set(pc_prefix "${CMAKE_INSTALL_PREFIX}")
+  else()
+    file(RELATIVE_PATH pc_up "/prefix/${pc_dir}" "/prefix")
+    set(pc_prefix "\${pcfiledir}/${pc_up}")
+  endif()
+  foreach(d LIBDIR INCLUDEDIR)
+    if(IS_ABSOLUTE "${CMAKE_INSTALL_${d}}")
+      set(pc_${d} "${CMAKE_INSTALL_${d}}")
+    else()
+      set(pc_${d} "\${prefix}/${CMAKE_INSTALL_${d}}")
+    endif()
+  endforeach()
+  configure_file("${CMAKE_CURRENT_LIST_DIR}/cmake/opencv_trilateral.pc.in"
+                 "${CMAKE_CURRENT_BINARY_DIR}/opencv_trilateral.pc" @ONLY)
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/opencv_trilateral.pc" DESTINATION "${pc_dir}")
+endif()

@@ -1,0 +1,32 @@
+# A downstream project of the trilateral module, three ways (TRILATERAL_MODE):
+#   package       find_package(opencv_trilateral CONFIG) from an install prefix (CMAKE_PREFIX_PATH)
+#   subdirectory  add_subdirectory(<repo>/modules/trilateral)
+#   fetchcontent  FetchContent of the repository (FETCHCONTENT_SOURCE_DIR_OPENCV_TRILATERAL=<repo>)
+# No VERSION here on purpose: the module must not depend on its parent's project version.
+cmake_minimum_required(VERSION 3.16)
+project(trilateral_downstream LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(TRILATERAL_MODE package CACHE STRING "package, subdirectory or fetchcontent")
+set(TRILATERAL_SOURCE "" CACHE PATH "the repository (subdirectory mode)")
+
+if(TRILATERAL_MODE STREQUAL "package")
+  find_package(opencv_trilateral CONFIG REQUIRED)
+  message(STATUS "opencv_trilateral ${opencv_trilateral_VERSION} from ${opencv_trilateral_DIR}")
+elseif(TRILATERAL_MODE STREQUAL "subdirectory")
+  find_package(OpenCV REQUIRED COMPONENTS core)
+  add_subdirectory("${TRILATERAL_SOURCE}/modules/trilateral" modules/trilateral)
+else()
+  include(FetchContent)
+  FetchContent_Declare(opencv_trilateral GIT_REPOSITORY "https://example.invalid/opencv_trilateral.git" GIT_TAG main)
+  FetchContent_MakeAvailable(opencv_trilateral)
+  # A dependency builds the library only: no samples, tests or Python binding of its own.
+  foreach(t trilateral_filter trilateral_tonemap opencv_test_trilateral _opencv_trilateral)
+    if(TARGET ${t})
+      message(FATAL_ERROR "the embedded trilateral project defines ${t}")
+    endif()
+  endforeach()
+endif()
+
+add_executable(downstream main.cpp)
+target_link_libraries(downstream PRIVATE opencv_trilateral::opencv_trilateral)
