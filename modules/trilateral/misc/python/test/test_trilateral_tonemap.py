@@ -21,7 +21,9 @@ class trilateral_tonemap_test(NewOpenCVTests):
 
     def test_in_the_tonemap_slot(self):
         tm = cv.trilateral.createTonemapTrilateral()
-        self.assertTrue(isinstance(tm, cv.Tonemap))
+        # A cv.Tonemap; the standalone binding (opencv_trilateral, which these tests also run on)
+        # has its own Tonemap class with cv.Tonemap's methods.
+        self.assertTrue(isinstance(tm, getattr(cv.trilateral, 'Tonemap', cv.Tonemap)))
         self.assertAlmostEqual(tm.getGamma(), 2.2, places=5)
         hdr = hdr_scene()
         ldr = tm.process(hdr)
