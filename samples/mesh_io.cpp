@@ -12,6 +12,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace mesh_io {
@@ -213,15 +216,286 @@ void quietLog()
     (void)done;
 }
 
+
+// ---- Checks of a file before OpenMesh reads it --------------------------------------------------
+// OpenMesh's readers trust the counts in a file: a PLY or OFF header that declares more vertices
+// or faces than the file holds, or a face that lists more corners than its line or the rest of
+// the file holds, makes them allocate for it (std::bad_alloc, or gigabytes) or loop over missing
+// data; a file of another format behind a known extension reaches them too. These checks walk the
+// file's structure without storing it, and throw std::runtime_error with one line naming the path.
+
+[[noreturn]] void malformed(const std::string& path, const std::string& why)
+{
+    throw std::runtime_error(path + ": " + why);
+}
+
+uint64_t fileSize(const std::string& path)
+{
+    std::ifstream f(path, std::ios::binary | std::ios::ate);
+    if (!f)
+        throw std::runtime_error("cannot read the mesh " + path);
+    return (uint64_t)f.tellg();
+}
+
+//! A non-negative count read from text, at most `limit`.
+bool parseCount(const std::string& s, uint64_t limit, uint64_t& v)
+{
+    if (s.empty() || s.size() > 19 || !std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit((unsigned char)c); }))
+        return false;
+    v = std::stoull(s);
+    return v <= limit;
+}
+
+int plyTypeSize(const std::string& t)
+{
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
+    if (t == "double" || t == "float64") return 8;
+    return 0;
+}
+
+void checkPly(const std::string& path)
+{
+    const uint64_t size = fileSize(path);
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    if (!std::getline(in, line) || (line != "ply" && line != "ply\r"))
+        malformed(path, "not a PLY file (its first line is not 'ply')");
+    struct Property { bool list; bool countSigned; int countSize, itemSize; };
+    struct Element { std::string name; uint64_t count; std::vector<Property> props; };
+    std::vector<Element> elements;
+    std::string format;
+    bool ended = false;
+    while (!ended && std::getline(in, line))
+    {
+        if ((uint64_t)in.tellg() > (1u << 20))
+            malformed(path, "no end_header in the first MiB: not a PLY file, or a damaged header");
+        std::istringstream ls(line);
+        std::string word;
+        ls >> word;
+        if (word == "format")
+            ls >> format;
+        else if (word == "element")
+        {
+            Element e;
+            std::string count;
+            ls >> e.name >> count;
+            if (!parseCount(count, size, e.count))
+                malformed(path, "the header's element '" + e.name + "' has the count '" + count +
+                                    "', more than the file's " + std::to_string(size) + " bytes can hold");
+            elements.push_back(e);
+        }
+        else if (word == "property")
+        {
+            if (elements.empty())
+                malformed(path, "a property before any element in the header");
+            std::string type, countType, itemType;
+            ls >> type;
+            Property p;
+            p.list = type == "list";
+            if (p.list)
+            {
+                ls >> countType >> itemType;
+                p.countSize = plyTypeSize(countType);
+                p.countSigned = countType == "char" || countType == "short" || countType == "int" ||
+                                countType.compare(0, 3, "int") == 0;
+                p.itemSize = plyTypeSize(itemType);
+            }
+            else
+            {
+                p.countSigned = false;
+                p.countSize = 0;
+                p.itemSize = plyTypeSize(type);
+            }
+            if (p.itemSize == 0 || (p.list && p.countSize == 0))
+                malformed(path, "the header has a property of unknown type: '" + line + "'");
+            elements.back().props.push_back(p);
+        }
+        else if (word == "end_header")
+            ended = true;
+    }
+    if (!ended)
+        malformed(path, "the PLY header has no end_header (truncated?)");
+    const bool ascii = format == "ascii";
+    const bool little = format == "binary_little_endian";
+    if (!ascii && !little && format != "binary_big_endian")
+        malformed(path, "unknown PLY format '" + format + "' (ascii, binary_little_endian or binary_big_endian)");
+    const uint64_t body = size - (uint64_t)in.tellg();
+    // Lower bound of the body's size from the counts alone: a value takes at least 2 characters
+    // in ascii ("0 "), its size in binary; a list at least its count.
+    uint64_t least = 0;
+    for (const Element& e : elements)
+    {
+        uint64_t item = 0;
+        for (const Property& p : e.props)
+            item += ascii ? 2 : (uint64_t)(p.list ? p.countSize : p.itemSize);
+        if (item > 0 && e.count > body / item)
+            malformed(path, "the header declares " + std::to_string(e.count) + " " + e.name + " records, more than the " +
+                                std::to_string(body) + " bytes after the header can hold (truncated?)");
+        least += e.count * item;
+    }
+    if (least > body)
+        malformed(path, "the header declares more data than the " + std::to_string(body) +
+                            " bytes after it can hold (truncated?)");
+    // Walk every record: list lengths are checked against what is left of the file.
+    std::string token;
+    char scratch[256];
+    auto skip = [&](uint64_t n) {
+        if (n <= sizeof(scratch))
+            return (bool)in.read(scratch, (std::streamsize)n);
+        return (bool)in.seekg((std::streamoff)n, std::ios::cur) && (uint64_t)in.tellg() <= size;
+    };
+    for (const Element& e : elements)
+    {
+        const bool fixed = std::none_of(e.props.begin(), e.props.end(), [](const Property& p) { return p.list; });
+        if (!ascii && fixed)
+        {
+            uint64_t item = 0;
+            for (const Property& p : e.props)
+                item += (uint64_t)p.itemSize;
+            if (!in.seekg((std::streamoff)(e.count * item), std::ios::cur) || (uint64_t)in.tellg() > size)
+                malformed(path, "the file ends inside the " + e.name + " records (truncated)");
+            continue;
+        }
+        for (uint64_t i = 0; i < e.count; i++)
+            for (const Property& p : e.props)
+            {
+                uint64_t items = 1;
+                int itemSize = p.itemSize;
+                if (p.list)
+                {
+                    if (ascii)
+                    {
+                        if (!(in >> token) || !parseCount(token, size, items))
+                            malformed(path, e.name + " " + std::to_string(i) + ": bad list length '" + token + "'");
+                    }
+                    else
+                    {
+                        unsigned char b[8] = {};
+                        if (!in.read((char*)b, p.countSize))
+                            malformed(path, "the file ends inside " + e.name + " " + std::to_string(i) + " (truncated)");
+                        items = 0;
+                        for (int k = 0; k < p.countSize; k++)
+                            items |= (uint64_t)b[little ? k : p.countSize - 1 - k] << (8 * k);
+                        if (p.countSigned && (b[little ? p.countSize - 1 : 0] & 0x80))
+                            malformed(path, e.name + " " + std::to_string(i) + ": negative list length");
+                    }
+                    const uint64_t left = size - std::min<uint64_t>(size, (uint64_t)in.tellg());
+                    if (items > left / (ascii ? 1 : (uint64_t)itemSize))
+                        malformed(path, e.name + " " + std::to_string(i) + " lists " + std::to_string(items) +
+                                            " values, more than the rest of the file holds");
+                }
+                if (ascii)
+                {
+                    for (uint64_t k = 0; k < items; k++)
+                        if (!(in >> token))
+                            malformed(path, "the file ends inside " + e.name + " " + std::to_string(i) + " (truncated)");
+                }
+                else if (!skip(items * (uint64_t)itemSize))
+                    malformed(path, "the file ends inside " + e.name + " " + std::to_string(i) + " (truncated)");
+            }
+    }
+    if (!ascii && (uint64_t)in.tellg() > size)
+        malformed(path, "the file ends before the data its header declares (truncated)");
+}
+
+void checkOff(const std::string& path)
+{
+    const uint64_t size = fileSize(path);
+    std::ifstream in(path, std::ios::binary);
+    std::string magic;
+    if (!(in >> magic))
+        malformed(path, "empty file");
+    const size_t off = magic.size() >= 3 ? magic.size() - 3 : 0;
+    const std::string prefix = magic.substr(0, off);
+    if (magic.compare(off, 3, "OFF") != 0 || prefix.find_first_not_of("STCN4n") != std::string::npos)
+        malformed(path, "not an OFF file (it does not start with OFF)");
+    // Skip the rest of the magic line's words (BINARY) and comment lines before the counts.
+    std::string rest;
+    std::getline(in, rest);
+    const bool binary = rest.find("BINARY") != std::string::npos;
+    std::string line;
+    while (std::getline(in, line))
+    {
+        const size_t first = line.find_first_not_of(" \t\r");
+        if (first != std::string::npos && line[first] != '#')
+            break;
+    }
+    std::istringstream ls(line);
+    std::string a, b;
+    uint64_t nv = 0, nf = 0;
+    ls >> a >> b;
+    if (!parseCount(a, size, nv) || !parseCount(b, size, nf))
+        malformed(path, "the OFF header has no vertex and face counts that the file's " + std::to_string(size) +
+                            " bytes can hold (got '" + line + "')");
+    const uint64_t body = size - std::min<uint64_t>(size, (uint64_t)in.tellg());
+    // ascii: "x y z" takes at least 6 characters, "3 a b c" 8; binary: 12 and 16 bytes.
+    const uint64_t v = binary ? 12 : 6, f = binary ? 16 : 8;
+    if (nv > body / v || nf > body / f || nv * v + nf * f > body)
+        malformed(path, "the header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                            " faces, more than the " + std::to_string(body) + " bytes after it can hold (truncated?)");
+    if (binary)
+        return;
+    uint64_t vertices = 0, faces = 0;
+    while (faces < nf && std::getline(in, line))
+    {
+        const size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#')
+            continue;
+        if (vertices < nv)
+        {
+            vertices++;
+            continue;
+        }
+        std::istringstream fs(line);
+        std::string count;
+        uint64_t n = 0;
+        fs >> count;
+        if (!parseCount(count, size, n) || n > line.size() / 2)
+            malformed(path, "face " + std::to_string(faces) + " lists '" + count + "' corners on a line of " +
+                                std::to_string(line.size()) + " characters");
+        faces++;
+    }
+    if (vertices < nv || faces < nf)
+        malformed(path, "the file ends after " + std::to_string(vertices) + " of " + std::to_string(nv) +
+                            " vertices and " + std::to_string(faces) + " of " + std::to_string(nf) + " faces (truncated)");
+}
+
+void checkObj(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    char buf[65536];
+    in.read(buf, sizeof(buf));
+    if (std::find(buf, buf + in.gcount(), '\0') != buf + in.gcount())
+        malformed(path, "not an OBJ file (OBJ is text; this file holds binary data)");
+}
+
+//! The checks above for the formats that have them.
+void checkBeforeReading(const std::string& path)
+{
+    const std::string ext = sample::lowerExtension(path);
+    if (ext == "ply")
+        checkPly(path);
+    else if (ext == "off")
+        checkOff(path);
+    else if (ext == "obj")
+        checkObj(path);
+}
+
 } // namespace
 
 Mesh read(const std::string& path)
 {
+    checkBeforeReading(path);
     quietLog();
     ArrayImporter imp;
     OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal;
     if (!OpenMesh::IO::IOManager().read(path, imp, opt))
         throw std::runtime_error("cannot read the mesh " + path);
+    if (imp.points.empty())
+        throw std::runtime_error(path + ": no vertices in the file (not a " + sample::lowerExtension(path) +
+                                 " mesh, or an empty one)");
     Mesh m;
     m.vertices = toMat(imp.points);
     if (imp.anyNormal && opt.check(OpenMesh::IO::Options::VertexNormal))

@@ -44,41 +44,30 @@ void writeRegions(const std::string& path, const cv::Mat& radius, int windowRadi
 
 int run(int argc, char** argv)
 {
-    cv::CommandLineParser parser(argc, argv, keys);
-    parser.about("Trilateral filter (Choudhury & Tumblin 2003) of an image.");
-    if (parser.has("help"))
-    {
-        parser.printMessage();
+    sample::ArgParser parser(argc, argv, keys, "Trilateral filter (Choudhury & Tumblin 2003) of an image.",
+                             "trilateral_filter INPUT OUTPUT [--sigma=4] [--beta=0.15] [--tuning=noise|paper] "
+                             "[--regions=FILE] [--bench]");
+    if (parser.helpRequested())
         return 0;
-    }
     const std::string input = parser.get<std::string>("@input");
     const std::string output = parser.get<std::string>("@output");
-    const double sigma = parser.get<double>("sigma");
-    const double beta = parser.get<double>("beta");
-    const std::string tuningName = parser.get<std::string>("tuning");
+    const double sigma = parser.get<double>("sigma", sample::Range::greaterThan(0));
+    const double beta = parser.get<double>("beta", sample::Range::between(0, 1, true, false));
+    const std::string tuningName = parser.oneOf("tuning", {"noise", "paper"});
     const std::string regions = parser.get<std::string>("regions");
     const bool bench = parser.has("bench");
-    const int repeat = std::max(1, parser.get<int>("repeat"));
-    if (!parser.check())
-    {
-        parser.printErrors();
-        return 2;
-    }
+    const int repeat = parser.get<int>("repeat", sample::Range::atLeast(1));
     if (input.empty() || (output.empty() && !bench))
-    {
-        parser.printMessage();
-        return 2;
-    }
-    int tuning;
-    if (tuningName == "paper")
-        tuning = cv::trilateral::TRILATERAL_TUNING_PAPER;
-    else if (tuningName == "noise")
-        tuning = cv::trilateral::TRILATERAL_TUNING_NOISE_AWARE;
-    else
-    {
-        std::cerr << "--tuning must be 'paper' or 'noise'\n";
-        return 2;
-    }
+        throw sample::UsageError(input.empty() ? "no INPUT image" : "no OUTPUT image (only --bench runs without one)");
+    const int tuning = tuningName == "paper" ? cv::trilateral::TRILATERAL_TUNING_PAPER
+                                             : cv::trilateral::TRILATERAL_TUNING_NOISE_AWARE;
+    for (const std::string& path : {output, regions})
+        if (!path.empty())
+        {
+            if (!cv::haveImageWriter(path))
+                throw sample::UsageError("no image format for '" + path + "' (use .png, .jpg, .tif, .exr, .hdr, ...)");
+            sample::checkWritable(path);
+        }
 
     cv::Mat src = cv::imread(input, cv::IMREAD_UNCHANGED);
     if (src.empty())
@@ -88,10 +77,8 @@ int run(int argc, char** argv)
     }
     const bool isFloat = src.depth() == CV_32F || src.depth() == CV_64F;
     if (!output.empty() && isFloat && !sample::formatHoldsFloat(output))
-    {
-        std::cerr << input << " holds floating-point data: write it to .exr, .hdr, .tif or .pfm, not ." << sample::lowerExtension(output) << "\n";
-        return 2;
-    }
+        throw sample::UsageError(input + " holds floating-point data: write it to .exr, .hdr, .tif or .pfm, not ." +
+                                 sample::lowerExtension(output));
 
     cv::Ptr<cv::trilateral::TrilateralFilter> filter = cv::trilateral::createTrilateralFilter(sigma, beta, tuning);
     cv::Mat dst;
@@ -117,10 +104,7 @@ int run(int argc, char** argv)
     if (!regions.empty())
     {
         if (radius.dims != 2)
-        {
-            std::cerr << "--regions needs a 2-D image\n";
-            return 2;
-        }
+            throw sample::UsageError("--regions needs a 2-D image");
         writeRegions(regions, radius, p.windowRadius);
     }
 

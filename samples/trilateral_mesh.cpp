@@ -210,50 +210,30 @@ void bench(const cv::Mat& V, const cv::Mat& F, double sigma, int iterations, int
 
 int run(int argc, char** argv)
 {
-    cv::CommandLineParser parser(argc, argv, keys);
-    parser.about("Trilateral mesh denoising (Choudhury & Tumblin 2003, Sec. 4.2).");
-    if (parser.has("help"))
-    {
-        parser.printMessage();
+    sample::ArgParser parser(argc, argv, keys, "Trilateral mesh denoising (Choudhury & Tumblin 2003, Sec. 4.2).",
+                             "trilateral_mesh INPUT.obj|.off|.ply OUTPUT [--sigma=S] [--iterations=N] "
+                             "[--solver=auto|closed|ceres] [--check=GROUNDTRUTH] [--bench]");
+    if (parser.helpRequested())
         return 0;
-    }
     const std::string input = parser.get<std::string>("@input");
     const std::string output = parser.get<std::string>("@output");
-    const double sigma = parser.get<double>("sigma");
-    const int iterations = parser.get<int>("iterations");
-    const std::string solverArg = parser.get<std::string>("solver");
+    const double sigma = parser.get<double>("sigma", sample::Range::atLeast(0));
+    const int iterations = parser.get<int>("iterations", sample::Range::atLeast(-1));
+    const std::string solverArg = parser.oneOf("solver", {"auto", "closed", "ceres"});
     const bool doBench = parser.has("bench");
-    const int repeat = std::max(1, parser.get<int>("repeat"));
-    const int threads = parser.get<int>("threads");
+    const int repeat = parser.get<int>("repeat", sample::Range::atLeast(1));
+    const int threads = parser.get<int>("threads", sample::Range::atLeast(-1));
     const std::string truthPath = parser.get<std::string>("check");
-    if (!parser.check())
-    {
-        parser.printErrors();
-        return 2;
-    }
     if (input.empty() || (output.empty() && !doBench))
-    {
-        parser.printMessage();
-        return 2;
-    }
+        throw sample::UsageError(input.empty() ? "no INPUT mesh" : "no OUTPUT mesh (only --bench runs without one)");
     for (const std::string& path : {input, output, truthPath})
         if (!path.empty() && !supportedFormat(path))
-        {
-            std::cerr << path << ": the mesh formats are .obj, .off and .ply\n";
-            return 2;
-        }
-    int solver;
-    if (solverArg == "auto")
-        solver = tri::TRILATERAL_MESH_SOLVER_AUTO;
-    else if (solverArg == "closed")
-        solver = tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM;
-    else if (solverArg == "ceres")
-        solver = tri::TRILATERAL_MESH_SOLVER_CERES;
-    else
-    {
-        std::cerr << "--solver must be 'auto', 'closed' or 'ceres'\n";
-        return 2;
-    }
+            throw sample::UsageError(path + ": the mesh formats are .obj, .off and .ply");
+    const int solver = solverArg == "closed" ? tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM
+                     : solverArg == "ceres" ? tri::TRILATERAL_MESH_SOLVER_CERES
+                                            : tri::TRILATERAL_MESH_SOLVER_AUTO;
+    if (!output.empty())
+        sample::checkWritable(output);
 
     if (threads >= 0)
         cv::setNumThreads(threads);

@@ -58,16 +58,7 @@ struct Settings
     float gamma, contrast, saturation, sigma, beta, range;
 };
 
-std::vector<std::string> split(const std::string& s, char sep)
-{
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    std::string item;
-    while (std::getline(ss, item, sep))
-        if (!item.empty())
-            out.push_back(item);
-    return out;
-}
+using sample::split;
 
 double parseSeconds(const std::string& s)
 {
@@ -285,56 +276,77 @@ void bench(const cv::Mat& hdr, const Settings& s, int repeat, const std::vector<
     }
 }
 
+const std::vector<std::string> kMethods = { "trilateral", "bilateral", "drago", "reinhard", "mantiuk", "linear" };
+
+//! A comma-separated list of methods, each one of kMethods.
+std::vector<std::string> methodList(const sample::ArgParser& parser, const std::string& name)
+{
+    const std::vector<std::string> list = split(parser.get<std::string>(name), ',');
+    for (const std::string& m : list)
+        if (std::find(kMethods.begin(), kMethods.end(), m) == kMethods.end())
+            throw sample::UsageError("--" + name + ": unknown method '" + m +
+                                     "' (trilateral, bilateral, drago, reinhard, mantiuk, linear)");
+    return list;
+}
+
 int run(int argc, char** argv)
 {
-    cv::CommandLineParser parser(argc, argv, keys);
-    parser.about("Tone mapping with the trilateral filter (Choudhury & Tumblin 2003, Sec. 4.1).");
-    if (parser.has("help"))
-    {
-        parser.printMessage();
+    sample::ArgParser parser(argc, argv, keys, "Tone mapping with the trilateral filter (Choudhury & Tumblin 2003, Sec. 4.1).",
+                             "trilateral_tonemap INPUT.hdr|.exr OUTPUT [--gamma=2.2] [--contrast=4] [--saturation=0.7] "
+                             "[--sigma=S] [--compare=FILE] [--bench]  |  trilateral_tonemap --exposures=LIST OUTPUT");
+    if (parser.helpRequested())
         return 0;
-    }
     const std::string exposures = parser.get<std::string>("exposures");
     std::string input = parser.get<std::string>("@input");
     std::string output = parser.get<std::string>("@output");
     if (!exposures.empty() && output.empty())
         std::swap(input, output);   // with --exposures the one positional argument is OUTPUT
-    const std::string method = parser.get<std::string>("method");
+    const std::string method = parser.oneOf("method", kMethods);
     Settings s;
-    s.gamma = parser.get<float>("gamma");
-    s.contrast = parser.get<float>("contrast");
-    s.saturation = parser.get<float>("saturation");
-    s.sigma = parser.get<float>("sigma");
-    s.beta = parser.get<float>("beta");
-    s.range = parser.get<float>("range");
+    s.gamma = parser.get<float>("gamma", sample::Range::greaterThan(0));
+    s.contrast = parser.get<float>("contrast", sample::Range::greaterThan(0));
+    s.saturation = parser.get<float>("saturation", sample::Range::atLeast(0));
+    s.sigma = parser.get<float>("sigma", sample::Range::atLeast(0));
+    s.beta = parser.get<float>("beta", sample::Range::between(0, 1, true, false));
+    s.range = parser.get<float>("range", sample::Range::greaterThan(0));
     const std::string compare = parser.get<std::string>("compare");
-    const std::vector<std::string> panels = split(parser.get<std::string>("panels"), ',');
-    const int width = parser.get<int>("width");
+    const std::vector<std::string> panels = methodList(parser, "panels");
+    const int width = parser.get<int>("width", sample::Range::atLeast(0));
     const std::string cropArg = parser.get<std::string>("crop");
     const bool doBench = parser.has("bench");
-    const int repeat = std::max(1, parser.get<int>("repeat"));
-    const std::vector<std::string> baselines = split(parser.get<std::string>("baselines"), ',');
-    if (!parser.check())
-    {
-        parser.printErrors();
-        return 2;
-    }
-    if ((input.empty() == exposures.empty()) || (output.empty() && compare.empty() && !doBench))
-    {
-        parser.printMessage();
-        return 2;
-    }
+    const int repeat = parser.get<int>("repeat", sample::Range::atLeast(1));
+    const std::vector<std::string> baselines = methodList(parser, "baselines");
+    if (!input.empty() && !exposures.empty())
+        throw sample::UsageError("give either INPUT or --exposures=LIST, not both");
+    if (input.empty() && exposures.empty())
+        throw sample::UsageError("no INPUT image (or --exposures=LIST)");
+    if (output.empty() && compare.empty() && !doBench)
+        throw sample::UsageError("no OUTPUT image (only --compare and --bench run without one)");
+    if (!compare.empty() && panels.empty())
+        throw sample::UsageError("--panels lists no method");
     cv::Rect crop;
     if (!cropArg.empty())
     {
-        const std::vector<std::string> v = split(cropArg, ',');
-        if (v.size() != 4)
+        std::vector<int> v;
+        for (const std::string& item : split(cropArg, ','))
         {
-            std::cerr << "--crop needs X,Y,W,H\n";
-            return 2;
+            char* end = nullptr;
+            const long n = std::strtol(item.c_str(), &end, 10);
+            if (*end != '\0' || n < 0 || n > INT_MAX)
+                throw sample::UsageError("--crop needs X,Y,W,H as four integers >= 0, got '" + cropArg + "'");
+            v.push_back((int)n);
         }
-        crop = cv::Rect(std::stoi(v[0]), std::stoi(v[1]), std::stoi(v[2]), std::stoi(v[3]));
+        if (v.size() != 4 || v[2] == 0 || v[3] == 0)
+            throw sample::UsageError("--crop needs X,Y,W,H as four integers >= 0 with W, H > 0, got '" + cropArg + "'");
+        crop = cv::Rect(v[0], v[1], v[2], v[3]);
     }
+    for (const std::string& path : {output, compare})
+        if (!path.empty())
+        {
+            if (!cv::haveImageWriter(path))
+                throw sample::UsageError("no image format for '" + path + "' (use .png, .jpg, .tif, .exr, .hdr, ...)");
+            sample::checkWritable(path);
+        }
 
     cv::Mat hdr;
     if (!exposures.empty())
@@ -348,9 +360,14 @@ int run(int argc, char** argv)
     }
     if (hdr.depth() != CV_32F)
     {
-        std::cerr << (exposures.empty() ? input : exposures) << " is not a floating-point (HDR) image\n";
+        std::cerr << "error: " << input << " is not a high dynamic range image (it holds " << cv::typeToString(hdr.type())
+                  << "; tone mapping needs floating-point radiance: .hdr, .exr, or a float .tif). To tone map "
+                     "bracketed 8-bit photos, list them with their exposure times and use --exposures=LIST\n";
         return 2;
     }
+    if (crop.area() > 0 && (crop & cv::Rect(0, 0, hdr.cols, hdr.rows)).area() == 0)
+        throw sample::UsageError("--crop=" + cropArg + " lies outside the " + std::to_string(hdr.cols) + "x" +
+                                 std::to_string(hdr.rows) + " image");
 
     if (!output.empty())
     {
