@@ -281,9 +281,8 @@ void checkPly(const std::string& path)
             Element e;
             std::string count;
             ls >> e.name >> count;
-            if (!parseCount(count, size, e.count))
-                malformed(path, "the header's element '" + e.name + "' has the count '" + count +
-                                    "', more than the file's " + std::to_string(size) + " bytes can hold");
+            if (!parseCount(count, UINT64_MAX / 16, e.count))
+                malformed(path, "the header's element '" + e.name + "' has no count (got '" + count + "')");
             elements.push_back(e);
         }
         else if (word == "property")
@@ -426,9 +425,8 @@ void checkOff(const std::string& path)
     std::string a, b;
     uint64_t nv = 0, nf = 0;
     ls >> a >> b;
-    if (!parseCount(a, size, nv) || !parseCount(b, size, nf))
-        malformed(path, "the OFF header has no vertex and face counts that the file's " + std::to_string(size) +
-                            " bytes can hold (got '" + line + "')");
+    if (!parseCount(a, UINT64_MAX / 16, nv) || !parseCount(b, UINT64_MAX / 16, nf))
+        malformed(path, "the OFF header has no vertex and face counts (got '" + line + "')");
     const uint64_t body = size - std::min<uint64_t>(size, (uint64_t)in.tellg());
     // ascii: "x y z" takes at least 6 characters, "3 a b c" 8; binary: 12 and 16 bytes.
     const uint64_t v = binary ? 12 : 6, f = binary ? 16 : 8;
@@ -494,8 +492,7 @@ Mesh read(const std::string& path)
     if (!OpenMesh::IO::IOManager().read(path, imp, opt))
         throw std::runtime_error("cannot read the mesh " + path);
     if (imp.points.empty())
-        throw std::runtime_error(path + ": no vertices in the file (not a " + sample::lowerExtension(path) +
-                                 " mesh, or an empty one)");
+        throw std::runtime_error(path + ": no vertices in the file (an empty mesh, or not a mesh file)");
     Mesh m;
     m.vertices = toMat(imp.points);
     if (imp.anyNormal && opt.check(OpenMesh::IO::Options::VertexNormal))

@@ -10,9 +10,15 @@ packages=(
     build-essential cmake ninja-build ccache pkg-config dpkg-dev
     # the standalone build, its tests and the samples
     libopencv-dev libopencv-contrib-dev libgtest-dev libceres-dev libopenmesh-dev
+    # the standalone Python binding (pybind11, for Debian's python3 with numpy and cv2)
+    pybind11-dev
+    # the API reference (doxygen doc/Doxyfile): doxygen, and bibtex (texlive-base's configuration
+    # included) for the citations; no graphviz, the class diagrams are doxygen's own
+    doxygen texlive-binaries texlive-base
     # the build inside OpenCV: cv2 for Debian's python3, and the image codecs the tests read
     python3 python3-dev python3-numpy zlib1g-dev libpng-dev libjpeg-dev libopenexr-dev
-    # the evaluation tools in ../shared/tools run on Debian's python3 with numpy and cv2
+    # the standalone Python binding's tests, and the evaluation tools in ../shared/tools, run on
+    # Debian's python3 with numpy and cv2
     python3-opencv
 )
 

@@ -46,7 +46,9 @@ LD_LIBRARY_PATH="$prefix/$libdir" "$work/downstream-pkgconfig"
 
 echo "--- installed sample"
 "$prefix/bin/trilateral_filter" --help > /dev/null || fail "the installed trilateral_filter does not run"
-ldd "$prefix/bin/trilateral_filter" | grep -q "$prefix/$libdir/libopencv_trilateral" ||
+# Not 'ldd | grep -q': grep stops early, ldd dies of SIGPIPE and pipefail fails the check.
+loaded=$(ldd "$prefix/bin/trilateral_filter")
+grep -q "libopencv_trilateral.* => $prefix/" <<< "$loaded" ||
     fail "the installed trilateral_filter does not load the installed library"
 
 if [ -n "$python" ]; then
@@ -58,8 +60,7 @@ prefix = sys.argv[1]
 assert tri.__file__.startswith(prefix), tri.__file__
 out = tri.trilateralFilter(np.linspace(0, 1, 100).reshape(1, -1), 4.0)
 assert np.abs(out - np.linspace(0, 1, 100)).max() < 1e-12
-print('import opencv_trilateral from', tri.__file__[len(prefix):], '- isinstance Tonemap:',
-      isinstance(tri.createTonemapTrilateral(), cv2.Tonemap))
+print('import opencv_trilateral from <prefix>' + tri.__file__[len(prefix):])
 PY
 fi
 

@@ -31,9 +31,9 @@ Ptr<T> saveAndLoad(const Ptr<T>& a, const std::string& ext)
     return b;
 }
 
-class Trilateral_SaveLoad : public testing::TestWithParam<std::string> {};
+class Trilateral_SaveLoadFormat : public testing::TestWithParam<std::string> {};
 
-TEST_P(Trilateral_SaveLoad, filter)
+TEST_P(Trilateral_SaveLoadFormat, filter)
 {
     Ptr<TrilateralFilter> f = createTrilateralFilter(5.5, 0.18, TRILATERAL_TUNING_PAPER);
     f->setSigmaGradient(0.25);
@@ -51,7 +51,7 @@ TEST_P(Trilateral_SaveLoad, filter)
     EXPECT_EQ(g->getMaxRegionLevel(), 3);
 }
 
-TEST_P(Trilateral_SaveLoad, tonemap)
+TEST_P(Trilateral_SaveLoadFormat, tonemap)
 {
     Ptr<TonemapTrilateral> t = createTonemapTrilateral(1.8f, 3.5f, 0.9f, 12.f, 0.2f);
     t->setSigmaRange(0.3f);
@@ -67,7 +67,7 @@ TEST_P(Trilateral_SaveLoad, tonemap)
     EXPECT_EQ(u->getBaseFilter(), (int)TONEMAP_BASE_BILATERAL);
 }
 
-TEST_P(Trilateral_SaveLoad, mesh_filter)
+TEST_P(Trilateral_SaveLoadFormat, mesh_filter)
 {
     Ptr<TrilateralMeshFilter> f = createTrilateralMeshFilter(0.5, TRILATERAL_MESH_SOLVER_CLOSED_FORM, 3);
     f->setBeta(0.2);
@@ -93,7 +93,7 @@ TEST_P(Trilateral_SaveLoad, mesh_filter)
     EXPECT_EQ(g->getFitTangentWeight(), 2.0);
 }
 
-INSTANTIATE_TEST_CASE_P(/**/, Trilateral_SaveLoad, testing::Values(".yml", ".json", ".xml"));
+INSTANTIATE_TEST_CASE_P(/**/, Trilateral_SaveLoadFormat, testing::Values(".yml", ".json", ".xml"));
 
 TEST(Trilateral_SaveLoad, names_are_file_storage_keys)
 {
