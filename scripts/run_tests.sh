@@ -22,7 +22,8 @@ echo "=== Standalone tests ($(date +%T))"
 # Each of these is registered only when its tools were found: on a machine set up by
 # install_deps.sh all are, and a missing one is a failure here.
 for t in python_binding install_downstream samples_command_line doc_warnings; do
-    ctest --test-dir "$build" -N -R "^$t\$" | grep -q "Total Tests: 1" ||
+    listed=$(ctest --test-dir "$build" -N -R "^$t\$")
+    grep -q "Total Tests: 1" <<< "$listed" ||
         { echo "run_tests.sh: the standalone test '$t' is not registered (scripts/install_deps.sh?)" >&2; exit 1; }
 done
 ctest --test-dir "$build" --output-on-failure -j "$jobs"

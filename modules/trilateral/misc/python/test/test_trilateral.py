@@ -162,6 +162,33 @@ class trilateral_test(NewOpenCVTests):
             f.setMaxRegionLevel(-2)
         self.assertEqual(f.getSigmaSpace(), 4.0)   # a rejected value changes nothing
 
+    def test_save_and_read_back(self):
+        # Algorithm.save() names the object by getDefaultName(), which must be a valid FileStorage
+        # key; the file reads back into a new object, in YAML and in JSON, for the three classes.
+        import os, tempfile
+        f = cv.trilateral.createTrilateralFilter(5.0, 0.12, cv.trilateral.TRILATERAL_TUNING_PAPER)
+        t = cv.trilateral.createTonemapTrilateral(1.8, 3.0)
+        m = cv.trilateral.createTrilateralMeshFilter(0.5, cv.trilateral.TRILATERAL_MESH_SOLVER_CLOSED_FORM, 3)
+        cases = [(f, cv.trilateral.createTrilateralFilter, lambda o: (o.getSigmaSpace(), o.getBeta(), o.getTuning())),
+                 (t, cv.trilateral.createTonemapTrilateral, lambda o: (o.getGamma(), o.getContrast())),
+                 (m, cv.trilateral.createTrilateralMeshFilter, lambda o: (o.getSigmaSpace(), o.getSolver(), o.getIterations()))]
+        folder = tempfile.mkdtemp()
+        try:
+            for ext in ('.yml', '.json'):
+                for obj, create, state in cases:
+                    path = os.path.join(folder, 'algorithm' + ext)
+                    obj.save(path)
+                    fs = cv.FileStorage(path, cv.FILE_STORAGE_READ)
+                    self.assertFalse(fs.getNode(obj.getDefaultName()).empty())
+                    fresh = create()
+                    fresh.read(fs.getFirstTopLevelNode())
+                    fs.release()
+                    self.assertEqual(state(fresh), state(obj))
+        finally:
+            for name in os.listdir(folder):
+                os.remove(os.path.join(folder, name))
+            os.rmdir(folder)
+
 
 if __name__ == '__main__':
     NewOpenCVTests.bootstrap()
