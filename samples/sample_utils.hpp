@@ -361,7 +361,8 @@ double medianTimeMs(F f, int repeat)
 
 /** Runs a sample's main body: OpenEXR reading enabled (Debian's OpenCV reads it only when asked
 to); a UsageError printed as one line and the usage line (exit code 2), any other exception as
-one line (exit code 1; for a cv::Exception its message without the source location). */
+one line (exit code 1; for a cv::Exception the first line of its message, without the source
+location and the CV_Check details). */
 inline int runMain(int argc, char** argv, int (*run)(int, char**))
 {
     setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0);
@@ -378,7 +379,11 @@ inline int runMain(int argc, char** argv, int (*run)(int, char**))
     }
     catch (const cv::Exception& e)
     {
-        std::cerr << "error: " << e.err << "\n";
+        // The first line: a CV_Check message goes on with the expression and its values.
+        std::string message = e.err.substr(0, e.err.find('\n'));
+        if (!message.empty() && message.back() == ':')
+            message.pop_back();
+        std::cerr << "error: " << (message.empty() ? e.what() : message) << "\n";
         return 1;
     }
     catch (const std::bad_alloc&)

@@ -89,6 +89,7 @@ cp "$work/ldr.png" "$work/picture.obj"
 cp "$work/ldr.png" "$work/picture.ply"
 cp "$work/ldr.png" "$work/picture.off"
 printf '# no vertices here\n' > "$work/empty.obj"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n' > "$work/bad_index.obj"
 (
     ulimit -v 1048576
     expect 1 "huge.ply: the header declares 2000000000 vertex records, more than" -- "$mesh" "$work/huge.ply" "$work/out.obj"
@@ -101,6 +102,8 @@ printf '# no vertices here\n' > "$work/empty.obj"
     expect 1 "picture.ply: not a PLY file" -- "$mesh" "$work/picture.ply" "$work/out.obj"
     expect 1 "picture.off: not an OFF file" -- "$mesh" "$work/picture.off" "$work/out.obj"
     expect 1 "empty.obj: no vertices in the file" -- "$mesh" "$work/empty.obj" "$work/out.obj"
+    # A library error (cv::Exception) reaches the user as the first line of its message.
+    expect 1 "^error: faces: row 0 has vertex index 98" -- "$mesh" "$work/bad_index.obj" "$work/out.obj"
     echo "subshell $passed $failures" > "$work/counts"
 )
 read -r _ passed failures < "$work/counts"
