@@ -101,6 +101,10 @@ public:
                 g.given = true;
                 g.hasValue = eq != std::string::npos;
                 g.value = g.hasValue ? a.substr(eq + 1) : std::string();
+                // A flag with a default takes a value, and only as --name=value.
+                if (!g.hasValue && !g.defaultValue.empty())
+                    throw UsageError(display(it->second) + " needs a value: " + display(it->second) + "=" +
+                                     (i + 1 < argc ? std::string(argv[i + 1]) : g.defaultValue));
             }
             else
             {

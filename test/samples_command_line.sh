@@ -53,6 +53,7 @@ expect 2 "unknown option '--bogus'" -- "$filter" "$work/ldr.png" "$work/out.png"
 expect 2 "unknown option '--sigmas=3'" -- "$filter" "$work/ldr.png" "$work/out.png" --sigmas=3
 expect 2 "unexpected argument 'extra'" -- "$filter" "$work/ldr.png" "$work/out.png" extra
 expect 2 "^error: --sigma must be > 0, got -1$" -- "$filter" "$work/ldr.png" "$work/out.png" --sigma=-1
+expect 2 "^error: --sigma needs a value: --sigma=3$" -- "$filter" --sigma 3 "$work/ldr.png" "$work/out.png"
 expect 2 "^error: --sigma needs a number, got 'abc'$" -- "$filter" "$work/ldr.png" "$work/out.png" --sigma=abc
 expect 2 "^error: --beta must be in \(0, 1\], got 1.5$" -- "$filter" "$work/ldr.png" "$work/out.png" --beta=1.5
 expect 2 "^error: --tuning must be 'noise' or 'paper', got 'fast'$" -- "$filter" "$work/ldr.png" "$work/out.png" --tuning=fast
