@@ -32,10 +32,14 @@ if(NOT pybind11_FOUND)
 endif()
 
 # <prefix>/lib/pythonX.Y/dist-packages on Debian (site-packages elsewhere): the folder that
-# Debian's python3 searches under /usr/local, and a PYTHONPATH entry for any other prefix.
+# Debian's python3 searches under /usr/local, and a PYTHONPATH entry for any other prefix;
+# lib/python3/dist-packages for the prefix /usr.
 execute_process(COMMAND "${python}" -c
   "import site, sys; d = 'dist-packages' if any(p.endswith('dist-packages') for p in site.getsitepackages()) else 'site-packages'; print('lib/python%d.%d/%s' % (sys.version_info[0], sys.version_info[1], d))"
   OUTPUT_VARIABLE default_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr" AND default_dir MATCHES "dist-packages$")
+  set(default_dir "lib/python3/dist-packages")   # Debian's own packages' folder under /usr
+endif()
 set(OPENCV_TRILATERAL_PYTHON_INSTALL_DIR "${default_dir}" CACHE STRING "Install folder of the Python package, relative to the prefix")
 message(STATUS "trilateral: Python binding for ${python}, installed into <prefix>/${OPENCV_TRILATERAL_PYTHON_INSTALL_DIR}")
 
