@@ -17,6 +17,7 @@ endfunction()
 
 trilateral_add_sample(trilateral_filter trilateral_filter.cpp)
 trilateral_add_sample(trilateral_tonemap trilateral_tonemap.cpp)
+trilateral_add_sample(trilateral_bench trilateral_bench.cpp)
 
 # The mesh sample reads and writes OBJ, OFF and PLY through OpenMesh (Debian: libopenmesh-dev).
 find_package(OpenMesh QUIET)

@@ -6,6 +6,12 @@ set(TRILATERAL_SHARED_DIR "${CMAKE_CURRENT_LIST_DIR}/../../../shared" CACHE PATH
 include("${CMAKE_CURRENT_LIST_DIR}/cmake/kernel_isa_flags.cmake")
 include("${CMAKE_CURRENT_LIST_DIR}/cmake/ceres_link.cmake")
 trilateral_set_kernel_isa_flags("${CMAKE_CURRENT_LIST_DIR}/src")
+# The fast mode's sample loops vectorise only when the compiler may drop floating-point
+# exceptions and errno (they use neither).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties("${CMAKE_CURRENT_LIST_DIR}/src/fast_filter.cpp" PROPERTIES
+                              COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
+endif()
 
 if(COMMAND ocv_define_module)
   set(the_description "Trilateral filter (Choudhury and Tumblin 2003) and its applications")
@@ -56,6 +62,25 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 # As in OpenCV's own modules: CV_EXPORTS marks the public API, everything else is hidden.
 target_compile_definitions(opencv_trilateral PRIVATE CVAPI_EXPORTS)
+# The OpenCL path (T-API): OpenCV's build embeds src/opencl/*.cl itself (ocv_define_module); here
+# the same generated source, and the installed cvconfig.h that says whether OpenCV has OpenCL.
+find_path(TRILATERAL_OPENCV_CVCONFIG_DIR cvconfig.h
+  HINTS ${OpenCV_INCLUDE_DIRS} "/usr/include/${CMAKE_LIBRARY_ARCHITECTURE}/opencv4"
+  PATH_SUFFIXES opencv2 NO_DEFAULT_PATH)
+file(GLOB trilateral_cl_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/src/opencl/*.cl")
+if(TRILATERAL_OPENCV_CVCONFIG_DIR AND trilateral_cl_sources)
+  set(cl_cpp "${CMAKE_CURRENT_BINARY_DIR}/opencl_kernels_trilateral.cpp")
+  add_custom_command(OUTPUT "${cl_cpp}" "${CMAKE_CURRENT_BINARY_DIR}/opencl_kernels_trilateral.hpp"
+    COMMAND "${CMAKE_COMMAND}" "-DCL_DIR=${CMAKE_CURRENT_LIST_DIR}/src/opencl" -DMODULE=trilateral
+            "-DOUTPUT=${cl_cpp}" -P "${CMAKE_CURRENT_LIST_DIR}/cmake/embed_opencl.cmake"
+    DEPENDS ${trilateral_cl_sources} "${CMAKE_CURRENT_LIST_DIR}/cmake/embed_opencl.cmake"
+    COMMENT "Embedding the OpenCL kernels")
+  target_sources(opencv_trilateral PRIVATE "${cl_cpp}")
+  target_include_directories(opencv_trilateral PRIVATE "${CMAKE_CURRENT_BINARY_DIR}" "${TRILATERAL_OPENCV_CVCONFIG_DIR}")
+  target_compile_definitions(opencv_trilateral PRIVATE TRILATERAL_HAVE_CVCONFIG)
+else()
+  message(STATUS "trilateral: OpenCV's cvconfig.h not found, the OpenCL path is not built")
+endif()
 # Named like OpenCV's modules (and like this module in OpenCV's build): libopencv_trilateral.so.4.6.0
 # with the soname libopencv_trilateral.so.406 for OpenCV 4.6, since its ABI is that of the OpenCV
 # it is built against (cv::Mat, cv::Ptr, cv::Algorithm in its interface).

@@ -92,6 +92,19 @@ int toInt(py::handle o, const char* name, const char* func)
     badArgument(func, std::string("Argument '") + name + "' is required to be an integer");
 }
 
+//! As cv2: a bool or an integer (None is not accepted here: the arguments have defaults).
+bool toBool(py::handle o, const char* name, const char* func)
+{
+    if (PyBool_Check(o.ptr()) || (!PyFloat_Check(o.ptr()) && PyIndex_Check(o.ptr())))
+    {
+        const int v = PyObject_IsTrue(o.ptr());
+        if (v >= 0)
+            return v != 0;
+        PyErr_Clear();
+    }
+    badArgument(func, std::string("Argument '") + name + "' is not convertable to bool");
+}
+
 std::string toString(py::handle o, const char* name, const char* func)
 {
     if (!PyUnicode_Check(o.ptr()))
@@ -311,6 +324,8 @@ void defProperty(PyClass& c, const char* getName, T (Class::*get)() const, const
         T value;
         if (std::is_floating_point<T>::value)
             value = (T)toDouble(v, argName.c_str(), fn.c_str());
+        else if (std::is_same<T, bool>::value)
+            value = (T)toBool(v, argName.c_str(), fn.c_str());
         else
             value = (T)toInt(v, argName.c_str(), fn.c_str());
         py::gil_scoped_release release;
@@ -431,19 +446,22 @@ PYBIND11_MODULE(_opencv_trilateral, m)
 
     // ---- The trilateral filter ------------------------------------------------------------------
     const cv::Ptr<tri::TrilateralFilter> filterDefaults = tri::createTrilateralFilter();
-    m.def("trilateralFilter", [](py::object src, py::object sigmaSpace, py::object dst, py::object beta, py::object tuning) {
+    m.def("trilateralFilter", [](py::object src, py::object sigmaSpace, py::object dst, py::object beta, py::object tuning,
+                                 py::object fast, py::object tileSize) {
         const char* fn = "trilateralFilter";
         ArrayArg s = toMat(src, "src", fn), d = toMat(dst, "dst", fn, true);
         const double sigma = toDouble(sigmaSpace, "sigmaSpace", fn), b = toDouble(beta, "beta", fn);
-        const int t = toInt(tuning, "tuning", fn);
+        const int t = toInt(tuning, "tuning", fn), tile = toInt(tileSize, "tileSize", fn);
+        const bool f = toBool(fast, "fast", fn);
         {
             py::gil_scoped_release release;
-            tri::trilateralFilter(s.mat, d.mat, sigma, b, t);
+            tri::trilateralFilter(s.mat, d.mat, sigma, b, t, f, tile);
         }
         return result(d);
     }, py::arg("src"), py::arg("sigmaSpace"), py::arg("dst") = py::none(), py::arg("beta") = filterDefaults->getBeta(),
-       py::arg("tuning") = filterDefaults->getTuning(),
-       "trilateralFilter(src, sigmaSpace[, dst[, beta[, tuning]]]) -> dst\n"
+       py::arg("tuning") = filterDefaults->getTuning(), py::arg("fast") = filterDefaults->getFast(),
+       py::arg("tileSize") = filterDefaults->getTileSize(),
+       "trilateralFilter(src, sigmaSpace[, dst[, beta[, tuning[, fast[, tileSize]]]]]) -> dst\n"
        ".   @brief Applies the trilateral filter of Choudhury and Tumblin (2003) to a 1-D, 2-D or N-D signal.");
 
     py::class_<tri::TrilateralFilter, cv::Algorithm, std::shared_ptr<tri::TrilateralFilter>> filter(
@@ -464,6 +482,8 @@ PYBIND11_MODULE(_opencv_trilateral, m)
     defProperty(filter, "getRegionThreshold", &TF::getRegionThreshold, "setRegionThreshold", &TF::setRegionThreshold, "regionThreshold");
     defProperty(filter, "getSigmaRange", &TF::getSigmaRange, "setSigmaRange", &TF::setSigmaRange, "sigmaRange");
     defProperty(filter, "getMaxRegionLevel", &TF::getMaxRegionLevel, "setMaxRegionLevel", &TF::setMaxRegionLevel, "maxRegionLevel");
+    defProperty(filter, "getFast", &TF::getFast, "setFast", &TF::setFast, "fast");
+    defProperty(filter, "getTileSize", &TF::getTileSize, "setTileSize", &TF::setTileSize, "tileSize");
     filter.def("getUsedParams", &TF::getUsedParams, "getUsedParams() -> retval");
     defOutput(filter, "getSmoothedGradient", &TF::getSmoothedGradient, "gradient");
     defOutput(filter, "getRegionRadius", &TF::getRegionRadius, "radius");

@@ -56,14 +56,18 @@ void forwardGradientField(const Layout& L, const Field<WT>& src, const Field<WT>
 }
 
 template<typename WT>
-double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels, const Field<WT>& valid, double radius)
+void gradientAverageRange(const Layout& L, const Field<WT>& grad, int channels, const Field<WT>& valid,
+                          double radius, const Box& core, const PrefixCarry* carryIn, int carryAt,
+                          PrefixCarry* carryOut, double& mnOut, double& mxOut)
 {
     const int K = grad.components, D = L.ndims, W = L.width();
     const size_t n = L.total, lines = L.lines();
-    CV_Assert(D >= 1 && K == channels * D);
+    CV_Assert(D >= 1 && K == channels * D && core.ndims == D);
     const WT* v = valid.empty() ? nullptr : valid.data;
 
-    // Prefix sums of the magnitude (and of the valid count) along every line.
+    // Prefix sums of the magnitude (and of the valid count) along every line, continued from the
+    // box before along the innermost axis: the same recurrence over the same samples as for the
+    // whole line, so a tile's sums are bit for bit those of the untiled signal.
     AutoBuffer<double> prefix(lines * (W + 1));
     AutoBuffer<int> count(v ? lines * (W + 1) : 1);
     parallel_for_(Range(0, (int)lines), [&](const Range& range) {
@@ -71,8 +75,8 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
         {
             double* P = &prefix[(size_t)line * (W + 1)];
             int* Q = v ? &count[(size_t)line * (W + 1)] : nullptr;
-            P[0] = 0;
-            if (Q) Q[0] = 0;
+            P[0] = carryIn ? carryIn->sum[line] : 0.0;
+            if (Q) Q[0] = carryIn ? carryIn->count[line] : 0;
             for (int x = 0; x < W; x++)
             {
                 const size_t i = (size_t)line * W + x;
@@ -88,6 +92,18 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
             }
         }
     });
+    if (carryOut)
+    {
+        CV_Assert(carryAt >= 0 && carryAt <= W);
+        carryOut->sum.resize(lines);
+        carryOut->count.resize(lines);
+        for (size_t line = 0; line < lines; line++)
+        {
+            carryOut->sum[line] = prefix[line * (W + 1) + carryAt];
+            const int base = carryIn ? carryIn->count[line] : 0;
+            carryOut->count[line] = v ? count[line * (W + 1) + carryAt] : base + carryAt;
+        }
+    }
 
     // The ball as runs along the innermost axis: one run per offset of the outer axes.
     struct Run { std::vector<int> o; int half; };
@@ -109,6 +125,9 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
         }
     }
 
+    // Only the core's samples are evaluated; the count of valid samples is the same integer
+    // whether or not the box carries a validity map.
+    const int cx0 = core.lo[D - 1], cx1 = core.hi[D - 1];
     std::vector<double> lineMax(lines, -DBL_MAX), lineMin(lines, DBL_MAX);
     parallel_for_(Range(0, (int)lines), [&](const Range& range) {
         int coords[kMaxDims];
@@ -116,6 +135,11 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
         for (int line = range.start; line < range.end; line++)
         {
             L.lineCoords(line, coords);
+            bool inCore = true;
+            for (int a = 0; a < D - 1; a++)
+                inCore = inCore && coords[a] >= core.lo[a] && coords[a] < core.hi[a];
+            if (!inCore)
+                continue;
             std::fill(S.begin(), S.end(), 0.0);
             std::fill(N.begin(), N.end(), 0.0);
             for (const Run& r : runs)
@@ -136,18 +160,18 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
                 const int h = r.half;
                 // Sum over [x - h, x + h] clipped to the line, in three branch-free pieces.
                 const int a0 = std::min(h, W), a1 = std::max(a0, W - h);
-                for (int x = 0; x < a0; x++)
+                for (int x = cx0; x < std::min(a0, cx1); x++)
                 {
                     const int hi = std::min(W - 1, x + h);
                     S[x] += P[hi + 1] - P[0];
                     N[x] += Q ? Q[hi + 1] - Q[0] : hi + 1;
                 }
-                for (int x = a0; x < a1; x++)
+                for (int x = std::max(a0, cx0); x < std::min(a1, cx1); x++)
                 {
                     S[x] += P[x + h + 1] - P[x - h];
                     N[x] += Q ? Q[x + h + 1] - Q[x - h] : 2 * h + 1;
                 }
-                for (int x = a1; x < W; x++)
+                for (int x = std::max(a1, cx0); x < cx1; x++)
                 {
                     const int lo = std::max(0, x - h);
                     S[x] += P[W] - P[lo];
@@ -156,7 +180,7 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
             }
             double mx = -DBL_MAX, mn = DBL_MAX;
             const WT* vl = v ? v + (size_t)line * W : nullptr;
-            for (int x = 0; x < W; x++)
+            for (int x = cx0; x < cx1; x++)
             {
                 if ((vl && vl[x] == 0) || N[x] <= 0)
                     continue;
@@ -168,69 +192,105 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
             lineMin[line] = mn;
         }
     });
-    double mx = -DBL_MAX, mn = DBL_MAX;
     for (size_t i = 0; i < lines; i++)
     {
-        mx = std::max(mx, lineMax[i]);
-        mn = std::min(mn, lineMin[i]);
+        mxOut = std::max(mxOut, lineMax[i]);
+        mnOut = std::min(mnOut, lineMin[i]);
     }
-    return mx >= mn ? mx - mn : 0.0;
 }
 
 template<typename WT>
-double estimateNoiseField(const Layout& L, const Field<WT>& src, const Field<WT>& valid)
+double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels, const Field<WT>& valid, double radius)
 {
-    const int C = src.components, D = L.ndims, W = L.width();
-    const size_t n = L.total, lines = L.lines();
-    std::vector<int> axes;
+    double mn = DBL_MAX, mx = -DBL_MAX;
+    gradientAverageRange(L, grad, channels, valid, radius, Box::whole(L), nullptr, 0, nullptr, mn, mx);
+    return mx >= mn ? mx - mn : 0.0;
+}
+
+NoisePlan NoisePlan::of(const Layout& L, int C)
+{
+    NoisePlan p;
+    const int D = L.ndims, W = L.width();
+    const size_t n = L.total;
     for (int a = 0; a < D; a++)
         if (L.size[a] >= 3)
-            axes.push_back(a);
-    if (axes.empty())
-        return 0.0;
+            p.axes.push_back(a);
+    if (p.axes.empty())
+        return p;
 
-    // The product stencil of [1 -2 1] over the used axes, as offsets and weights.
-    std::vector<ptrdiff_t> offs(1, 0);
-    std::vector<double> wts(1, 1.0);
-    for (int a : axes)
+    // The product stencil of [1 -2 1] over the used axes, as coordinate offsets and weights.
+    p.offsets.assign(1, std::vector<int>(D, 0));
+    p.weights.assign(1, 1.0);
+    for (int a : p.axes)
     {
-        std::vector<ptrdiff_t> o2;
+        std::vector<std::vector<int> > o2;
         std::vector<double> w2;
-        for (size_t t = 0; t < offs.size(); t++)
+        for (size_t t = 0; t < p.offsets.size(); t++)
             for (int d = -1; d <= 1; d++)
             {
-                o2.push_back(offs[t] + d * L.step[a]);
-                w2.push_back(wts[t] * (d == 0 ? -2.0 : 1.0));
+                std::vector<int> o = p.offsets[t];
+                o[a] += d;
+                o2.push_back(o);
+                w2.push_back(p.weights[t] * (d == 0 ? -2.0 : 1.0));
             }
-        offs.swap(o2);
-        wts.swap(w2);
+        p.offsets.swap(o2);
+        p.weights.swap(w2);
     }
 
     // A median needs no more than a few hundred thousand values: sample a regular sub-grid.
     const double budget = 262144.0 / C;
     const double q = (double)n / budget;
-    const int sx = q <= 1 ? 1 : std::max(1, std::min(W / 4, (int)std::lround(std::sqrt(q))));
-    const size_t sl = q <= 1 ? 1 : std::max<size_t>(1, (size_t)std::ceil(q / sx));
-    const size_t sampledLines = (lines + sl - 1) / sl;
+    p.sx = q <= 1 ? 1 : std::max(1, std::min(W / 4, (int)std::lround(std::sqrt(q))));
+    p.sl = q <= 1 ? 1 : std::max<size_t>(1, (size_t)std::ceil(q / p.sx));
+    p.innerUsed = p.axes.back() == D - 1;
+    return p;
+}
+
+template<typename WT>
+void noiseSamples(const NoisePlan& plan, const Layout& G, const Layout& L, const Box& box, const Box& core,
+                  const Field<WT>& src, const Field<WT>& valid, std::vector<float>& values)
+{
+    if (plan.axes.empty())
+        return;
+    const int C = src.components, D = L.ndims, W = L.width(), GW = G.width();
+    std::vector<ptrdiff_t> offs(plan.offsets.size());
+    for (size_t t = 0; t < offs.size(); t++)
+    {
+        offs[t] = 0;
+        for (int a = 0; a < D; a++)
+            offs[t] += plan.offsets[t][a] * L.step[a];
+    }
+    // The sampled samples of the whole signal (lines multiple of sl, every sx-th sample from x0),
+    // those of the core only.
+    const int x0 = plan.innerUsed ? 1 : 0, xEnd = plan.innerUsed ? GW - 1 : GW;
+    const int lo = std::max(x0, core.lo[D - 1]);
+    const int first = lo + (plan.sx - (lo - x0) % plan.sx) % plan.sx;
+    const int last = std::min(xEnd, core.hi[D - 1]);
     const WT* v = valid.empty() ? nullptr : valid.data;
-    std::vector<std::vector<float> > perLine(sampledLines);
-    parallel_for_(Range(0, (int)sampledLines), [&](const Range& range) {
+    const size_t lines = L.lines();
+    std::vector<std::vector<float> > perLine(lines);
+    parallel_for_(Range(0, (int)lines), [&](const Range& range) {
         int coords[kMaxDims];
-        for (int li = range.start; li < range.end; li++)
+        for (int line = range.start; line < range.end; line++)
         {
-            const size_t line = (size_t)li * sl;
             L.lineCoords(line, coords);
-            bool interior = true;
-            for (int a : axes)
-                if (a != D - 1)
-                    interior = interior && coords[a] > 0 && coords[a] < L.size[a] - 1;
-            if (!interior)
-                continue;
-            const bool innerUsed = axes.back() == D - 1;
-            std::vector<float>& out = perLine[li];
-            for (int x = innerUsed ? 1 : 0; x < (innerUsed ? W - 1 : W); x += sx)
+            bool take = true;
+            for (int a = 0; a < D - 1 && take; a++)
             {
-                const size_t i = line * W + x;
+                const int c = coords[a] + box.lo[a];
+                take = c >= core.lo[a] && c < core.hi[a];
+            }
+            if (!take || globalLineOf(G, box, line) % plan.sl != 0)
+                continue;
+            for (int a : plan.axes)
+                if (a != D - 1)
+                    take = take && coords[a] + box.lo[a] > 0 && coords[a] + box.lo[a] < G.size[a] - 1;
+            if (!take)
+                continue;
+            std::vector<float>& out = perLine[line];
+            for (int gx = first; gx < last; gx += plan.sx)
+            {
+                const size_t i = (size_t)line * W + (gx - box.lo[D - 1]);
                 bool ok = true;
                 for (size_t t = 0; v && ok && t < offs.size(); t++)
                     ok = v[i + offs[t]] != 0;
@@ -241,25 +301,43 @@ double estimateNoiseField(const Layout& L, const Field<WT>& src, const Field<WT>
                     const WT* I = src.plane(c);
                     double acc = 0;
                     for (size_t t = 0; t < offs.size(); t++)
-                        acc += wts[t] * I[i + offs[t]];
+                        acc += plan.weights[t] * I[i + offs[t]];
                     out.push_back((float)std::abs(acc));
                 }
             }
         }
     });
-    std::vector<float> absVals;
     for (const std::vector<float>& p : perLine)
-        absVals.insert(absVals.end(), p.begin(), p.end());
-    if (absVals.empty())
+        values.insert(values.end(), p.begin(), p.end());
+}
+
+double noiseFromSamples(const NoisePlan& plan, std::vector<float>& values)
+{
+    if (values.empty())
         return 0.0;
-    const size_t mid = absVals.size() / 2;
-    std::nth_element(absVals.begin(), absVals.begin() + mid, absVals.end());
-    const double med = absVals[mid];
-    return 1.4826 * med / std::sqrt(std::pow(6.0, (double)axes.size()));
+    // The k-th smallest value does not depend on the order in which the values were collected.
+    const size_t mid = values.size() / 2;
+    std::nth_element(values.begin(), values.begin() + mid, values.end());
+    const double med = values[mid];
+    return 1.4826 * med / std::sqrt(std::pow(6.0, (double)plan.axes.size()));
+}
+
+template<typename WT>
+double estimateNoiseField(const Layout& L, const Field<WT>& src, const Field<WT>& valid)
+{
+    const NoisePlan plan = NoisePlan::of(L, src.components);
+    std::vector<float> values;
+    const Box all = Box::whole(L);
+    noiseSamples(plan, L, L, all, all, src, valid, values);
+    return noiseFromSamples(plan, values);
 }
 
 #define TRILATERAL_INSTANTIATE_GRADIENT(WT) \
     template void forwardGradientField<WT>(const Layout&, const Field<WT>&, const Field<WT>&, Field<WT>&); \
+    template void gradientAverageRange<WT>(const Layout&, const Field<WT>&, int, const Field<WT>&, double, const Box&, \
+                                           const PrefixCarry*, int, PrefixCarry*, double&, double&); \
+    template void noiseSamples<WT>(const NoisePlan&, const Layout&, const Layout&, const Box&, const Box&, \
+                                   const Field<WT>&, const Field<WT>&, std::vector<float>&); \
     template double gradientSpreadField<WT>(const Layout&, const Field<WT>&, int, const Field<WT>&, double); \
     template double estimateNoiseField<WT>(const Layout&, const Field<WT>&, const Field<WT>&);
 TRILATERAL_INSTANTIATE_GRADIENT(float)

@@ -39,6 +39,11 @@ void checkTuning(int tuning)
              "tuning must be TRILATERAL_TUNING_PAPER or TRILATERAL_TUNING_NOISE_AWARE");
 }
 
+void checkTileSize(int tileSize)
+{
+    CV_CheckGE(tileSize, 0, "tileSize must be >= 0 (0: no tiling)");
+}
+
 double negInvTwoSigma2(double sigma, int channels)
 {
     const double v = 2.0 * sigma * sigma * channels;

@@ -195,15 +195,19 @@ void zeroInvalid(Field<WT>& field, const Field<WT>& valid)
                 field.plane(k)[i] = 0;
 }
 
-void checkSignal(const Mat& src, const char* name)
+void checkSignalType(bool empty, int depth, int channels, const char* name)
 {
-    if (src.empty())
+    if (empty)
         CV_Error_(Error::StsBadArg, ("%s is empty", name));
-    const int depth = src.depth();
     if (depth != CV_8U && depth != CV_16U && depth != CV_32F && depth != CV_64F)
         CV_Error_(Error::StsUnsupportedFormat, ("%s: depth must be CV_8U, CV_16U, CV_32F or CV_64F", name));
-    if (src.channels() < 1 || src.channels() > 4)
-        CV_Error_(Error::StsUnsupportedFormat, ("%s: 1 to 4 channels are supported, got %d", name, src.channels()));
+    if (channels < 1 || channels > 4)
+        CV_Error_(Error::StsUnsupportedFormat, ("%s: 1 to 4 channels are supported, got %d", name, channels));
+}
+
+void checkSignal(const Mat& src, const char* name)
+{
+    checkSignalType(src.empty(), src.depth(), src.channels(), name);
 }
 
 void checkSameSignal(const Mat& a, const Mat& b, const char* nameA, const char* nameB)

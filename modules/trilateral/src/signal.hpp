@@ -91,6 +91,8 @@ void zeroInvalid(Field<WT>& field, const Field<WT>& valid);
 
 //! Throws unless src is a non-empty CV_8U/16U/32F/64F signal with 1 to 4 channels.
 void checkSignal(const Mat& src, const char* name);
+//! The same check from the properties of an array that may not be mapped to the host.
+void checkSignalType(bool empty, int depth, int channels, const char* name);
 
 //! Throws unless a and b have the same number of samples in the same spatial layout.
 void checkSameSignal(const Mat& a, const Mat& b, const char* nameA, const char* nameB);

@@ -6,6 +6,7 @@
 #define OPENCV_TRILATERAL_STAGES_IMPL_HPP
 
 #include "signal.hpp"
+#include "tiling.hpp"
 
 // The stages on planar fields. `valid` is an empty field when every sample is finite.
 
@@ -20,6 +21,38 @@ template<typename WT>
 double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels, const Field<WT>& valid, double radius);
 template<typename WT>
 double estimateNoiseField(const Layout& L, const Field<WT>& src, const Field<WT>& valid);
+
+/** Lowers mn and raises mx to the min and max of G_avg (Eq. 11, ball of `radius`) over the samples
+of `core` (coordinates of L, the layout of the gradient field). The prefix sums along every line
+start from carryIn (one value per line; nullptr: 0); carryOut, when given, receives them at
+x = carryAt, for the next box along the innermost axis. */
+template<typename WT>
+void gradientAverageRange(const Layout& L, const Field<WT>& grad, int channels, const Field<WT>& valid,
+                          double radius, const Box& core, const PrefixCarry* carryIn, int carryAt,
+                          PrefixCarry* carryOut, double& mn, double& mx);
+
+/** Where estimateNoise looks: the second-difference stencil and the sub-grid of samples, fixed by
+the whole signal's Layout, so that boxes of it contribute exactly the samples of the whole. */
+struct NoisePlan
+{
+    std::vector<int> axes;                    //!< axes of size >= 3
+    std::vector<std::vector<int> > offsets;   //!< stencil taps, one offset per axis
+    std::vector<double> weights;
+    int sx = 1;                               //!< stride along the innermost axis
+    size_t sl = 1;                            //!< stride between sampled lines
+    bool innerUsed = false;                   //!< whether the innermost axis is in axes
+
+    static NoisePlan of(const Layout& L, int channels);
+};
+
+/** Appends the absolute stencil responses at the plan's samples that lie in `core` (global
+coordinates of G, the whole signal's Layout); src and valid cover `box`, whose Layout is L. */
+template<typename WT>
+void noiseSamples(const NoisePlan& plan, const Layout& G, const Layout& L, const Box& box, const Box& core,
+                  const Field<WT>& src, const Field<WT>& valid, std::vector<float>& values);
+
+//! The noise estimate from all the samples of a plan (reorders values).
+double noiseFromSamples(const NoisePlan& plan, std::vector<float>& values);
 
 // gradient_smoothing.cpp
 template<typename WT>
@@ -48,6 +81,7 @@ TrilateralParams deriveParamsFromStats(int dims, double sigmaSpace, double beta,
 void checkSigmaSpace(double sigmaSpace);
 void checkBeta(double beta);
 void checkTuning(int tuning);
+void checkTileSize(int tileSize);
 //! -1/(2 sigma^2 C), clamped so that a zero sigma gives a large finite factor.
 double negInvTwoSigma2(double sigma, int channels);
 

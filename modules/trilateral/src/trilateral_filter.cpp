@@ -7,6 +7,8 @@
 
 #include "precomp.hpp"
 #include "stages_impl.hpp"
+#include "fast_filter.hpp"
+#include "ocl_filter.hpp"
 #include "window.hpp"
 
 namespace cv {
@@ -15,10 +17,17 @@ namespace impl {
 
 namespace {
 
+struct FilterOptions
+{
+    bool fast = false;
+    int tileSize = 0;   //!< 0: no tiling
+};
+
 struct Maps
 {
     Mat gradient;   //!< G_theta, interleaved, signal shape
     Mat radius;     //!< CV_32SC1, signal shape
+    UMat ugradient, uradius;   //!< the same, after the OpenCL path
 };
 
 void checkOverrides(const TrilateralParams& o)
@@ -54,11 +63,112 @@ TrilateralParams statsAndParams(const Layout& L, const Field<WT>& I, const Field
     return deriveParamsFromStats(L.ndims, sigmaSpace, beta, tuning, spread, noise, r, overrides);
 }
 
+/** Stages 1-3 on the samples of one box (the whole signal, or a tile with its halo), with the
+parameters derived for the whole signal. `grad` is consumed. */
 template<typename WT>
-TrilateralParams run(const Mat& src, Mat& dst, double sigmaSpace, double beta, int tuning,
-                     const TrilateralParams& overrides, Maps* maps)
+void filterFields(const Layout& L, const Field<WT>& I, const Field<WT>& valid, Field<WT>& grad,
+                  const TrilateralParams& P, bool fast, Field<WT>& G, Field<WT>& radius, Field<WT>& out)
+{
+    if (fast)
+        smoothGradientFieldFast(L, grad, I.components, valid, P.sigmaSpace, P.sigmaGradient, P.windowRadius, G);
+    else
+        smoothGradientField(L, grad, I.components, valid, P.sigmaSpace, P.sigmaGradient, P.windowRadius, G);
+    grad.release();
+    findRegionsField(L, G, valid, P.regionThreshold, P.windowRadius, P.maxRegionLevel, radius);
+    if (fast)
+        filterDetailFieldFast(L, I, G, radius, valid, P.sigmaSpace, P.sigmaRange, P.windowRadius, out);
+    else
+        filterDetailField(L, I, G, radius, valid, P.sigmaSpace, P.sigmaRange, P.windowRadius, out);
+}
+
+/** The parameters of a signal too large to hold its intermediate fields: the statistics of §3.3
+gathered tile by tile. G_avg needs the gradient magnitudes over a ball of radius sigmaSpace
+around each core sample, and the gradient one sample more; the prefix sums along the innermost
+axis are carried from tile to tile, so the spread and the noise samples are exactly those of
+the whole signal. */
+template<typename WT>
+TrilateralParams tiledParams(const Mat& src, const Layout& L, int tile, double sigmaSpace, double beta, int tuning,
+                             const TrilateralParams& overrides)
+{
+    const int D = L.ndims, C = src.channels();
+    const int r = windowRadiusFor(L, sigmaSpace);
+    const int hs = (int)std::floor(sigmaSpace) + 1;
+    const bool noiseAware = tuning == TRILATERAL_TUNING_NOISE_AWARE;
+    const NoisePlan plan = NoisePlan::of(L, C);
+    std::vector<float> noiseValues;
+    double mn = DBL_MAX, mx = -DBL_MAX;
+    PrefixCarry carry;
+    forEachTile(L, tile, [&](const Box& core) {
+        const Box box = core.grown(L, hs, hs + 1);
+        const Layout B = box.layout();
+        Field<WT> I, valid, grad;
+        boxToPlanar(src, L, box, I, valid);
+        forwardGradientField(B, I, valid, grad);
+        Box local = core;
+        for (int a = 0; a < D; a++)
+        {
+            local.lo[a] -= box.lo[a];
+            local.hi[a] -= box.lo[a];
+        }
+        const bool firstAlongX = core.lo[D - 1] == 0;
+        const int nextLo = std::max(0, core.hi[D - 1] - hs);
+        PrefixCarry next;
+        gradientAverageRange(B, grad, C, valid, sigmaSpace, local, firstAlongX ? nullptr : &carry,
+                             nextLo - box.lo[D - 1], &next, mn, mx);
+        carry.sum.swap(next.sum);
+        carry.count.swap(next.count);
+        if (noiseAware)
+            noiseSamples(plan, L, B, box, core, I, valid, noiseValues);
+    });
+    const double spread = mx >= mn ? mx - mn : 0.0;
+    const double noise = noiseAware ? noiseFromSamples(plan, noiseValues) : 0.0;
+    return deriveParamsFromStats(D, sigmaSpace, beta, tuning, spread, noise, r, overrides);
+}
+
+/** The tiled mode: every tile is filtered with a halo of 2 windowRadius + 1 samples (more in the
+fast mode, whose gradient cells read boxes beyond the window). The detail filter of a core sample
+reads the signal, G_theta and the region radius within windowRadius; the region reads G_theta
+within windowRadius of that; G_theta is right where the gradient is right within its reach, and
+the gradient one sample before an artificial edge of the box. */
+template<typename WT>
+TrilateralParams runTiled(const Mat& src, Mat& dst, double sigmaSpace, double beta, int tuning,
+                          const TrilateralParams& overrides, const FilterOptions& opt)
 {
     const Layout L = Layout::of(src);
+    const TrilateralParams P = tiledParams<WT>(src, L, opt.tileSize, sigmaSpace, beta, tuning, overrides);
+    const int halo = (opt.fast ? fastGradientReach(P.windowRadius) : P.windowRadius) + P.windowRadius + 1;
+    forEachTile(L, opt.tileSize, [&](const Box& core) {
+        const Box box = core.grown(L, halo, halo);
+        const Layout B = box.layout();
+        Field<WT> I, valid, grad, G, radius, out;
+        boxToPlanar(src, L, box, I, valid);
+        forwardGradientField(B, I, valid, grad);
+        filterFields(B, I, valid, grad, P, opt.fast, G, radius, out);
+        planarCoreToMat(out, valid, L, box, core, src, dst);
+    });
+    return P;
+}
+
+template<typename WT>
+TrilateralParams run(const Mat& src, Mat& dst, double sigmaSpace, double beta, int tuning,
+                     const TrilateralParams& overrides, const FilterOptions& opt, Maps* maps)
+{
+    const Layout L = Layout::of(src);
+    if (opt.tileSize > 0 && L.ndims > 0)
+    {
+        bool oneTile = true;
+        for (int a = 0; a < L.ndims; a++)
+            oneTile = oneTile && L.size[a] <= opt.tileSize;
+        if (!oneTile)
+        {
+            if (maps)
+            {
+                maps->gradient.release();
+                maps->radius.release();
+            }
+            return runTiled<WT>(src, dst, sigmaSpace, beta, tuning, overrides, opt);
+        }
+    }
     Field<WT> I, valid;
     loadSignal(src, I, valid);
     Field<WT> out;
@@ -74,14 +184,10 @@ TrilateralParams run(const Mat& src, Mat& dst, double sigmaSpace, double beta, i
     }
     else
     {
-        {
-            Field<WT> grad;
-            forwardGradientField(L, I, valid, grad);
-            P = statsAndParams(L, I, valid, grad, sigmaSpace, beta, tuning, overrides);
-            smoothGradientField(L, grad, I.components, valid, P.sigmaSpace, P.sigmaGradient, P.windowRadius, G);
-        }
-        findRegionsField(L, G, valid, P.regionThreshold, P.windowRadius, P.maxRegionLevel, radius);
-        filterDetailField(L, I, G, radius, valid, P.sigmaSpace, P.sigmaRange, P.windowRadius, out);
+        Field<WT> grad;
+        forwardGradientField(L, I, valid, grad);
+        P = statsAndParams(L, I, valid, grad, sigmaSpace, beta, tuning, overrides);
+        filterFields(L, I, valid, grad, P, opt.fast, G, radius, out);
     }
     if (maps)
     {
@@ -99,30 +205,78 @@ TrilateralParams run(const Mat& src, Mat& dst, double sigmaSpace, double beta, i
     return P;
 }
 
-//! The input as a continuous Mat, after every argument check the filter needs.
-Mat checkedSignal(InputArray srcArr, double sigmaSpace, double beta, int tuning, const TrilateralParams& overrides)
+//! Every argument check the filter needs, without mapping a UMat to the host.
+void checkArguments(InputArray srcArr, double sigmaSpace, double beta, int tuning, const TrilateralParams& overrides)
 {
-    Mat src = srcArr.getMat();
-    checkSignal(src, "src");
+    checkSignalType(srcArr.empty(), srcArr.depth(), srcArr.channels(), "src");
     checkSigmaSpace(sigmaSpace);
     checkBeta(beta);
     checkTuning(tuning);
     checkOverrides(overrides);
+}
+
+//! The input as a continuous Mat, after every argument check the filter needs.
+Mat checkedSignal(InputArray srcArr, double sigmaSpace, double beta, int tuning, const TrilateralParams& overrides)
+{
+    checkArguments(srcArr, sigmaSpace, beta, tuning, overrides);
+    Mat src = srcArr.getMat();
+    checkSignal(src, "src");
     return src.isContinuous() ? src : src.clone();
 }
 
-TrilateralParams filterImpl(InputArray srcArr, OutputArray dstArr, double sigmaSpace, double beta, int tuning,
-                            const TrilateralParams& overrides, Maps* maps)
+bool overlaps(const Mat& a, const Mat& b)
 {
-    const Mat src = checkedSignal(srcArr, sigmaSpace, beta, tuning, overrides);
+    return a.datastart < b.dataend && b.datastart < a.dataend;
+}
+
+/** The OpenCL path: the parameters from the same statistics as the CPU path (on the host), the
+stages on the device. */
+bool oclFilter(InputArray srcArr, OutputArray dstArr, double sigmaSpace, double beta, int tuning,
+               const TrilateralParams& overrides, const FilterOptions& opt, Maps* maps, TrilateralParams& P)
+{
+    if (srcArr.dims() > 2 || srcArr.rows() < 2 || srcArr.cols() < 2 || srcArr.depth() == CV_64F)
+        return false;
+    if (opt.tileSize > 0 && (srcArr.rows() > opt.tileSize || srcArr.cols() > opt.tileSize))
+        return false;
+    {
+        const Mat host = srcArr.getUMat().getMat(ACCESS_READ);
+        P = stages::deriveParams(host, sigmaSpace, beta, tuning, overrides);
+    }
+    UMat g, r;
+    if (!oclTrilateralFilter(srcArr, dstArr, P, opt.fast, maps ? &g : nullptr, maps ? &r : nullptr))
+        return false;
+    if (maps)
+    {
+        maps->gradient.release();
+        maps->radius.release();
+        maps->ugradient = g;
+        maps->uradius = r;
+    }
+    return true;
+}
+
+TrilateralParams filterImpl(InputArray srcArr, OutputArray dstArr, double sigmaSpace, double beta, int tuning,
+                            const TrilateralParams& overrides, const FilterOptions& opt, Maps* maps)
+{
+    checkTileSize(opt.tileSize);
+    checkArguments(srcArr, sigmaSpace, beta, tuning, overrides);
+    if (srcArr.isUMat() && dstArr.isUMat())
+    {
+        TrilateralParams P;
+        CV_OCL_RUN_(true, oclFilter(srcArr, dstArr, sigmaSpace, beta, tuning, overrides, opt, maps, P), P)
+    }
+    Mat src = checkedSignal(srcArr, sigmaSpace, beta, tuning, overrides);
     // An output that shares memory with the input is written after the last read of the input,
     // but dst.create() may reallocate: keep the input alive through a header copy.
     dstArr.create(src.dims, src.size.p, src.type());
     Mat dst = dstArr.getMat();
     Mat target = dst.isContinuous() ? dst : Mat(src.dims, src.size.p, src.type());
+    // Tiles are written while later tiles still read their halos from src.
+    if (opt.tileSize > 0 && overlaps(src, target))
+        src = src.clone();
     TrilateralParams P = src.depth() == CV_64F
-        ? run<double>(src, target, sigmaSpace, beta, tuning, overrides, maps)
-        : run<float>(src, target, sigmaSpace, beta, tuning, overrides, maps);
+        ? run<double>(src, target, sigmaSpace, beta, tuning, overrides, opt, maps)
+        : run<float>(src, target, sigmaSpace, beta, tuning, overrides, opt, maps);
     if (target.data != dst.data)
         target.copyTo(dst);
     return P;
@@ -131,9 +285,13 @@ TrilateralParams filterImpl(InputArray srcArr, OutputArray dstArr, double sigmaS
 } // namespace
 } // namespace impl
 
-void trilateralFilter(InputArray src, OutputArray dst, double sigmaSpace, double beta, int tuning)
+void trilateralFilter(InputArray src, OutputArray dst, double sigmaSpace, double beta, int tuning, bool fast,
+                      int tileSize)
 {
-    impl::filterImpl(src, dst, sigmaSpace, beta, tuning, TrilateralParams(), nullptr);
+    impl::FilterOptions opt;
+    opt.fast = fast;
+    opt.tileSize = tileSize;
+    impl::filterImpl(src, dst, sigmaSpace, beta, tuning, TrilateralParams(), opt, nullptr);
 }
 
 namespace stages {
@@ -173,9 +331,11 @@ public:
     void filter(InputArray src, OutputArray dst) CV_OVERRIDE
     {
         impl::Maps maps;
-        used_ = impl::filterImpl(src, dst, sigmaSpace_, beta_, tuning_, overrides_, &maps);
+        used_ = impl::filterImpl(src, dst, sigmaSpace_, beta_, tuning_, overrides_, options_, &maps);
         gradient_ = maps.gradient;
         radius_ = maps.radius;
+        ugradient_ = maps.ugradient;
+        uradius_ = maps.uradius;
     }
 
     double getSigmaSpace() const CV_OVERRIDE { return sigmaSpace_; }
@@ -198,9 +358,26 @@ public:
         overrides_.maxRegionLevel = v;
     }
 
+    bool getFast() const CV_OVERRIDE { return options_.fast; }
+    void setFast(bool v) CV_OVERRIDE { options_.fast = v; }
+    int getTileSize() const CV_OVERRIDE { return options_.tileSize; }
+    void setTileSize(int v) CV_OVERRIDE { impl::checkTileSize(v); options_.tileSize = v; }
+
     TrilateralParams getUsedParams() const CV_OVERRIDE { return used_; }
-    void getSmoothedGradient(OutputArray g) const CV_OVERRIDE { copyOrRelease(gradient_, g); }
-    void getRegionRadius(OutputArray r) const CV_OVERRIDE { copyOrRelease(radius_, r); }
+    void getSmoothedGradient(OutputArray g) const CV_OVERRIDE
+    {
+        if (!ugradient_.empty())
+            ugradient_.copyTo(g);
+        else
+            copyOrRelease(gradient_, g);
+    }
+    void getRegionRadius(OutputArray r) const CV_OVERRIDE
+    {
+        if (!uradius_.empty())
+            uradius_.copyTo(r);
+        else
+            copyOrRelease(radius_, r);
+    }
 
     void write(FileStorage& fs) const CV_OVERRIDE
     {
@@ -212,7 +389,9 @@ public:
            << "sigmaGradient" << overrides_.sigmaGradient
            << "regionThreshold" << overrides_.regionThreshold
            << "sigmaRange" << overrides_.sigmaRange
-           << "maxRegionLevel" << overrides_.maxRegionLevel;
+           << "maxRegionLevel" << overrides_.maxRegionLevel
+           << "fast" << (int)options_.fast
+           << "tileSize" << options_.tileSize;
     }
 
     void read(const FileNode& fn) CV_OVERRIDE
@@ -226,6 +405,9 @@ public:
         setRegionThreshold((double)fn["regionThreshold"]);
         setSigmaRange((double)fn["sigmaRange"]);
         setMaxRegionLevel(fn["maxRegionLevel"].empty() ? -1 : (int)fn["maxRegionLevel"]);
+        // Absent from files written before the fast and tiled modes: their defaults.
+        setFast(!fn["fast"].empty() && (int)fn["fast"] != 0);
+        setTileSize(fn["tileSize"].empty() ? 0 : (int)fn["tileSize"]);
     }
 
     // A valid FileStorage key, so that Algorithm::save() works (it writes the object under this name).
@@ -248,8 +430,10 @@ private:
     double sigmaSpace_ = 4.0, beta_ = 0.15;
     int tuning_ = TRILATERAL_TUNING_NOISE_AWARE;
     TrilateralParams overrides_;
+    impl::FilterOptions options_;
     TrilateralParams used_;
     Mat gradient_, radius_;
+    UMat ugradient_, uradius_;   //!< the maps of a call that ran on OpenCL
 };
 
 } // namespace

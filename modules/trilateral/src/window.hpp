@@ -17,6 +17,8 @@ namespace impl {
 //! number of threads.
 enum { kChunk = 1024 };
 
+struct FastCells;
+
 /** The taps of the domain Gaussian: every offset zeta with |zeta| <= radius (Euclidean) that can
 reach inside the signal, weight exp(-|zeta|^2 / (2 sigma^2)), sorted by Chebyshev norm. */
 template<typename WT>
@@ -30,6 +32,8 @@ struct Window
     std::vector<int> outer;     //!< offsets along axes 0..D-2, D-1 per tap
 
     Window(const Layout& L, double sigma, int radius);
+    //! The cells of the fast mode instead of every sample (fast_filter.cpp).
+    Window(const Layout& L, double sigma, int radius, const FastCells& cells);
     int count() const { return (int)delta.size(); }
 };
 

@@ -47,6 +47,17 @@ TEST(Trilateral_BadInput, unsupported_depth_and_channels)
     expectErrorMentioning([&] { trilateralFilter(five, dst, 2.0); }, "channels");
 }
 
+TEST(Trilateral_BadInput, tile_size)
+{
+    Mat src(8, 8, CV_32F, Scalar(1)), dst;
+    for (int t : {-1, -100, INT_MIN})
+    {
+        expectErrorMentioning([&] { trilateralFilter(src, dst, 2.0, 0.15, TRILATERAL_TUNING_NOISE_AWARE, false, t); },
+                              "tileSize");
+        expectErrorMentioning([&] { createTrilateralFilter()->setTileSize(t); }, "tileSize");
+    }
+}
+
 TEST(Trilateral_BadInput, sigma_space)
 {
     Mat src(8, 8, CV_32F, Scalar(1)), dst;

@@ -123,14 +123,35 @@ conversion is made: filter the space you want smoothed (e.g. convert to Lab firs
 missing: they are copied unchanged to dst, take no part in filtering any other sample, and the
 filter treats them as it treats the border.
 
+**Fast mode** (`fast = true`, off by default): the same three stages, with the two weighted
+averages taken over cells of offsets instead of every offset; see TrilateralFilter::setFast for
+the method and its error.
+
+**Tiled mode** (`tileSize > 0`): the signal is processed in tiles of tileSize samples along
+every spatial axis, so that the extra memory is bounded by the tile size (plus the halo) instead
+of the signal size; the result is identical to the untiled one. See TrilateralFilter::setTileSize.
+
+**Memory.** Untiled, the extra memory peaks at about 25 bytes per sample for one CV_32F channel
+of an image and 60 for three (the planar signal, the gradient, \f$G_\theta\f$ and two levels of
+the min-max stack), whatever sigmaSpace.
+
+**OpenCL.** With cv::UMat for src and dst, a 2-D CV_8U, CV_16U or CV_32F image of 1 to 4
+channels is filtered by OpenCL kernels where cv::ocl::useOpenCL() is true (the exact and the
+fast mode; not tiled); the parameters are derived on the host from the same statistics. The
+result agrees with the CPU path to rounding, except where rounding moves a sample's region
+across a stack level (see the module's tests for the tolerance).
+
 @param src input signal: CV_8U, CV_16U, CV_32F or CV_64F, 1 to 4 channels, any number of dimensions.
 @param dst output signal of the same size and type as src. May be src itself (in-place).
 @param sigmaSpace \f$\sigma_{c\theta}\f$, in samples: the typical size of the regions smoothed separately; must be finite and > 0.
 @param beta \f$\beta\f$ of Eq. 11, in (0, 1]; the paper uses 0.15 ("values between 0.1 and 0.2 always worked best").
 @param tuning one of TrilateralTuning.
+@param fast use the fast approximation (TrilateralFilter::setFast) instead of the exact filter.
+@param tileSize 0 (default): no tiling; > 0: the edge of the tiles, in samples (TrilateralFilter::setTileSize).
 */
 CV_EXPORTS_W void trilateralFilter(InputArray src, OutputArray dst, double sigmaSpace,
-                                   double beta = 0.15, int tuning = TRILATERAL_TUNING_NOISE_AWARE);
+                                   double beta = 0.15, int tuning = TRILATERAL_TUNING_NOISE_AWARE,
+                                   bool fast = false, int tileSize = 0);
 
 /** @brief The trilateral filter as an Algorithm: parameters with overrides, and the intermediate
 maps of the last call.
@@ -178,6 +199,62 @@ public:
     CV_WRAP virtual int getMaxRegionLevel() const = 0;
     /** @copybrief getMaxRegionLevel @see getMaxRegionLevel */
     CV_WRAP virtual void setMaxRegionLevel(int maxRegionLevel) = 0;
+
+    /** @brief Whether the fast approximation is used (default false).
+
+    **Method.** The exact filter sums over every offset \f$\zeta\f$ of the window (the ball of
+    radius windowRadius) in each of its two weighted averages (Eqs. 4-5 and 8-9):
+    \f$O(\sigma^D)\f$ terms per sample. The fast mode sums over cells of offsets that follow the
+    min-max stack. Ring k of the stack (Chebyshev norms \f$h_{k-1}+1 .. h_k\f$,
+    \f$h_k = \min(2^k - 1,\f$ windowRadius\f$)\f$) is cut along each axis into pieces of about the ring's
+    width \f$h_k - h_{k-1}\f$; a cell is a product of pieces, the rings up to \f$h_1 = 1\f$ keep one
+    offset per cell, and every square the stack checks is a union of cells. A cell carries the sum
+    of its offsets' domain weights and is evaluated at one offset, the member nearest to its
+    Gaussian-weighted centroid:
+    - in the detail filter (Eqs. 8-9) the tilted-plane detail, its range weight and the region
+      test are those of that offset, and a cell counts exactly when its ring lies inside the
+      region;
+    - in the gradient smoothing (Eqs. 4-5) the gradients of the box of about the cell's size around
+      that offset are modelled as an isotropic Gaussian \f$N(\mu, \tau^2)\f$ (their mean and
+      per-component variance, from box sums), whose expected range weight
+      \f$(S^2/(S^2+\tau^2))^{K/2} \exp(-|\mu - g|^2 / (2(S^2+\tau^2)))\f$ and weighted gradient
+      \f$(S^2\mu + \tau^2 g)/(S^2+\tau^2)\f$ times that weight are the cell's terms
+      (\f$S^2 = \sigma_{s\theta}^2 C\f$, \f$K = CD\f$, g the centre's gradient). A box across an edge has a
+      large variance and little weight, as the edge's samples have in the exact sum.
+
+    In 2-D a ring has 16 cells: 73 terms per sample and average at \f$\sigma = 8\f$ instead of
+    about 1800; the count grows with \f$\log \sigma\f$, the box sums with \f$\sigma\f$, and the parameter
+    derivation (§3.3, the same as in the exact filter) with \f$\sigma^{D-1}\f$ per sample.
+
+    **Error.** Per cell the detail filter replaces a weighted sum over the cell's offsets by the
+    cell's weight times the term at one offset; each of its weighted sums is off by at most the
+    sum, over the cells, of the cell's domain weight times the spread of the term over the cell,
+    and the gradient smoothing by the error of the Gaussian model of each box. Both vanish where
+    the signal is linear over the window: ramps and planes are fixed points, as in the exact
+    filter, and a region of half-width 1 is filtered exactly. Elsewhere the cells sample the
+    texture like a filter with fewer taps, and the region test, which is sensitive to small
+    changes of \f$G_\theta\f$, moves some samples across a stack level. Measured against the exact
+    filter on the log luminance of 13 HDR photographs (doc/fast_mode.md), the PSNR is 44 dB or
+    more at sigmaSpace 4, 8 and 16; the fast result differs from the exact one by 15-55% of the
+    exact filter's own change, about what a 5% change of \f$\sigma_{s\theta}\f$ or R does to the
+    exact filter. Near the border a cell is counted whole or not at all. */
+    CV_WRAP virtual bool getFast() const = 0;
+    /** @copybrief getFast @see getFast */
+    CV_WRAP virtual void setFast(bool fast) = 0;
+    /** @brief The edge of the tiles in samples; 0 (default): no tiling.
+
+    With tileSize > 0 and a signal longer than tileSize along some axis, the signal is filtered in
+    tiles of tileSize samples along every spatial axis (smaller at the end of an axis), one after
+    the other, each with a halo of 2 windowRadius + 1 samples: the extra memory is that of one
+    tile with its halo, and the result equals the untiled one exactly. The parameters are derived
+    once for the whole signal, in a first pass over tiles with a halo of sigmaSpace + 1 samples
+    that yields the same noise estimate and gradient spread as the untiled filter. The tiled mode
+    keeps no intermediate maps (getSmoothedGradient and getRegionRadius return empty arrays after
+    a tiled call), and filtering in place (dst = src) makes a copy of src first. Tiles much
+    smaller than the halo cost more in halos than in tiles: 256 to 1024 suits images. */
+    CV_WRAP virtual int getTileSize() const = 0;
+    /** @copybrief getTileSize @see getTileSize */
+    CV_WRAP virtual void setTileSize(int tileSize) = 0;
 
     /** @brief Parameters used by the last call of filter(); all zero before the first call. */
     CV_WRAP virtual TrilateralParams getUsedParams() const = 0;

@@ -1,0 +1,430 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// OpenCL kernels of the trilateral filter on 2-D images (ocl_filter.cpp): the stages of the CPU
+// path on planar float buffers, plane p of a field at [p * n, (p + 1) * n), n = rows * cols. The
+// taps come from the host in the CPU path's order, and every sum is taken in the CPU path's
+// order with the same exp() polynomial, so that the two agree to rounding.
+//
+// Build options: -D C=<channels> -D K=<2 C> (gradient components: d/dx, d/dy per channel).
+
+#pragma OPENCL FP_CONTRACT OFF
+
+// exp(x) for x <= 0: the polynomial of the CPU kernels.
+inline float expNeg(float x)
+{
+    x = x < -87.0f ? -87.0f : x;
+    const float magic = 12582912.0f;
+    const float t = x * 1.44269504088896341f + magic;
+    const float fn = t - magic;
+    const float scale = as_float(as_uint(t + 127.0f) << 23);
+    float r = x - fn * 0.693359375f;
+    r = r - fn * -2.12194440e-4f;
+    float p = 1.9875691500e-4f;
+    p = p * r + 1.3981999507e-3f;
+    p = p * r + 8.3334519073e-3f;
+    p = p * r + 4.1665795894e-2f;
+    p = p * r + 1.6666665459e-1f;
+    p = p * r + 5.0000001201e-1f;
+    return (p * r * r + r + 1.0f) * scale;
+}
+
+// The same for 8 samples at once. The three weighted averages process 8 neighbouring samples per
+// work-item in vectors: a CPU device (PoCL) does not vectorise across work-items around a loop
+// over taps, and a GPU loses nothing.
+#define VW 8
+typedef float8 floatV;
+
+inline floatV expNegV(floatV x)
+{
+    x = fmax(x, (floatV)(-87.0f));
+    const floatV magic = (floatV)(12582912.0f);
+    const floatV t = x * 1.44269504088896341f + magic;
+    const floatV fn = t - magic;
+    const floatV scale = as_float8(as_uint8(t + 127.0f) << 23);
+    floatV r = x - fn * 0.693359375f;
+    r = r - fn * -2.12194440e-4f;
+    floatV p = (floatV)(1.9875691500e-4f);
+    p = p * r + 1.3981999507e-3f;
+    p = p * r + 8.3334519073e-3f;
+    p = p * r + 4.1665795894e-2f;
+    p = p * r + 1.6666665459e-1f;
+    p = p * r + 5.0000001201e-1f;
+    return (p * r * r + r + 1.0f) * scale;
+}
+
+// The 8 values of row `row` (element index of its x = 0) at x = xx0 .. xx0 + 7 of a plane; 0
+// where x is outside the image, so that the sample's validity (also 0 there) cancels the term.
+inline floatV loadV(__global const float* plane, int row, int xx0, int W)
+{
+    if (xx0 >= 0 && xx0 + VW <= W)
+        return vload8(0, plane + row + xx0);
+    float t[VW];
+    for (int l = 0; l < VW; l++)
+        t[l] = xx0 + l >= 0 && xx0 + l < W ? plane[row + xx0 + l] : 0.0f;
+    return vload8(0, t);
+}
+
+inline void storeV(floatV v, __global float* plane, int row, int x0, int W)
+{
+    if (x0 + VW <= W)
+    {
+        vstore8(v, 0, plane + row + x0);
+        return;
+    }
+    float t[VW];
+    vstore8(v, 0, t);
+    for (int l = 0; l < VW && x0 + l < W; l++)
+        plane[row + x0 + l] = t[l];
+}
+
+// Interleaved CV_32FC(C) -> C planes; non-finite samples (any channel) become 0 with valid 0.
+__kernel void prepare(__global const float* src, __global float* I, __global float* valid, int W, int H)
+{
+    const int x = get_global_id(0), y = get_global_id(1);
+    if (x >= W || y >= H)
+        return;
+    const int n = W * H, i = y * W + x;
+    bool ok = true;
+    for (int c = 0; c < C; c++)
+        ok = ok && isfinite(src[i * C + c]);
+    for (int c = 0; c < C; c++)
+        I[c * n + i] = ok ? src[i * C + c] : 0.0f;
+    valid[i] = ok ? 1.0f : 0.0f;
+}
+
+// Forward differences, the backward one at the last sample; 0 where both are missing.
+__kernel void gradient(__global const float* I, __global const float* valid, __global float* g, int W, int H)
+{
+    const int x = get_global_id(0), y = get_global_id(1);
+    if (x >= W || y >= H)
+        return;
+    const int n = W * H, i = y * W + x;
+    const bool self = valid[i] != 0.0f;
+    const bool fx = x + 1 < W && valid[i + 1] != 0.0f, bx = x > 0 && valid[i - 1] != 0.0f;
+    const bool fy = y + 1 < H && valid[i + W] != 0.0f, by = y > 0 && valid[i - W] != 0.0f;
+    for (int c = 0; c < C; c++)
+    {
+        __global const float* p = I + c * n;
+        float dx = 0.0f, dy = 0.0f;
+        if (self)
+        {
+            dx = fx ? p[i + 1] - p[i] : bx ? p[i] - p[i - 1] : 0.0f;
+            dy = fy ? p[i + W] - p[i] : by ? p[i] - p[i - W] : 0.0f;
+        }
+        g[(c * 2) * n + i] = dx;
+        g[(c * 2 + 1) * n + i] = dy;
+    }
+}
+
+// Eqs. 4-5 over the taps [t0, t0 + count): the weights and weighted gradients added to `sums`
+// (K + 1 planes: sum of weights, then the K weighted components). EXACT: the exact filter's
+// range term exp(d2 * negInv); else the fast mode's single-offset cells, exp(-d2 / (2 S2)).
+// Work-item (bx, y) takes the samples x = 8 bx .. 8 bx + 7.
+__kernel void smooth_taps(__global const float* g, __global const float* valid, __global float* sums,
+                          __global const int* tdx, __global const int* tdy, __global const float* tw,
+                          int t0, int count, int W, int H, float negInvOrS2, int exact)
+{
+    const int x0 = get_global_id(0) * VW, y = get_global_id(1);
+    if (x0 >= W || y >= H)
+        return;
+    const int n = W * H, row = y * W;
+    floatV cen[K], acc[K];
+    for (int k = 0; k < K; k++)
+    {
+        cen[k] = loadV(g + k * n, row, x0, W);
+        acc[k] = loadV(sums + (k + 1) * n, row, x0, W);
+    }
+    floatV sumW = loadV(sums, row, x0, W);
+    const float invS2 = 1.0f / negInvOrS2;
+    for (int t = t0; t < t0 + count; t++)
+    {
+        const int yy = y + tdy[t];
+        if (yy < 0 || yy >= H)
+            continue;
+        const int nrow = yy * W, xx0 = x0 + tdx[t];
+        floatV nb[K];
+        floatV d2 = (floatV)(0.0f);
+        for (int k = 0; k < K; k++)
+        {
+            nb[k] = loadV(g + k * n, nrow, xx0, W);
+            const floatV e = nb[k] - cen[k];
+            d2 += e * e;
+        }
+        floatV w;
+        if (exact)
+            w = tw[t] * expNegV(d2 * negInvOrS2) * loadV(valid, nrow, xx0, W);
+        else
+            w = tw[t] * expNegV(-0.5f * d2 * invS2) * loadV(valid, nrow, xx0, W);
+        sumW += w;
+        for (int k = 0; k < K; k++)
+            acc[k] += w * nb[k];
+    }
+    storeV(sumW, sums, row, x0, W);
+    for (int k = 0; k < K; k++)
+        storeV(acc[k], sums + (k + 1) * n, row, x0, W);
+}
+
+// The fast mode's box moments: planes v g_k, v |g|^2, v before the box sums.
+__kernel void moments_init(__global const float* g, __global const float* valid, __global float* F, int W, int H)
+{
+    const int x = get_global_id(0), y = get_global_id(1);
+    if (x >= W || y >= H)
+        return;
+    const int n = W * H, i = y * W + x;
+    const float v = valid[i];
+    float m2 = 0.0f;
+    for (int k = 0; k < K; k++)
+    {
+        const float gk = g[k * n + i];
+        F[k * n + i] = v * gk;
+        m2 += gk * gk;
+    }
+    F[K * n + i] = v * m2;
+    F[(K + 1) * n + i] = v;
+}
+
+// Sums over [-h, h] along x (axis 1) or y (axis 0), clipped to the image, in the order of the
+// offsets; `planes` planes.
+__kernel void box_sum(__global const float* in, __global float* out, int W, int H, int planes, int h, int axis)
+{
+    const int x = get_global_id(0), y = get_global_id(1);
+    if (x >= W || y >= H)
+        return;
+    const int n = W * H, i = y * W + x;
+    const int pos = axis ? x : y, size = axis ? W : H, step = axis ? 1 : W;
+    const int lo = max(-h, -pos), hi = min(h, size - 1 - pos);
+    for (int p = 0; p < planes; p++)
+    {
+        float s = 0.0f;
+        for (int d = lo; d <= hi; d++)
+            s += in[p * n + i + d * step];
+        out[p * n + i] = s;
+    }
+}
+
+// Sums -> the K means, the mean squared norm and the share of the box that exists.
+__kernel void moments_normalize(__global float* F, int W, int H, float invVolume)
+{
+    const int x = get_global_id(0), y = get_global_id(1);
+    if (x >= W || y >= H)
+        return;
+    const int n = W * H, i = y * W + x;
+    const float cnt = F[(K + 1) * n + i];
+    const float inv = cnt > 0.0f ? 1.0f / cnt : 0.0f;
+    for (int k = 0; k <= K; k++)
+        F[k * n + i] *= inv;
+    F[(K + 1) * n + i] = cnt * invVolume;
+}
+
+// The fast mode's cells over boxes (fast_kernels.simd.hpp): the gradients of a box as an
+// isotropic Gaussian around their mean, the expected range weight and weighted gradient. The box's
+// share that exists (plane K + 1) is 0 outside the image.
+__kernel void smooth_moments(__global const float* g, __global const float* F, __global float* sums,
+                             __global const int* tdx, __global const int* tdy, __global const float* tw,
+                             int t0, int count, int W, int H, float S2)
+{
+    const int x0 = get_global_id(0) * VW, y = get_global_id(1);
+    if (x0 >= W || y >= H)
+        return;
+    const int n = W * H, row = y * W;
+    floatV cen[K], acc[K];
+    for (int k = 0; k < K; k++)
+    {
+        cen[k] = loadV(g + k * n, row, x0, W);
+        acc[k] = loadV(sums + (k + 1) * n, row, x0, W);
+    }
+    floatV sumW = loadV(sums, row, x0, W);
+    const float invK = 1.0f / (float)K;
+    for (int t = t0; t < t0 + count; t++)
+    {
+        const int yy = y + tdy[t];
+        if (yy < 0 || yy >= H)
+            continue;
+        const int nrow = yy * W, xx0 = x0 + tdx[t];
+        floatV mu[K];
+        floatV d2 = (floatV)(0.0f), mm = (floatV)(0.0f);
+        for (int k = 0; k < K; k++)
+        {
+            mu[k] = loadV(F + k * n, nrow, xx0, W);
+            const floatV e = mu[k] - cen[k];
+            d2 += e * e;
+            mm += mu[k] * mu[k];
+        }
+        const floatV d = loadV(F + K * n, nrow, xx0, W) - mm;
+        const floatV tau2 = select((floatV)(0.0f), d * invK, d > 0.0f);
+        const floatV inv = 1.0f / (S2 + tau2);
+        const floatV f = S2 * inv;
+        floatV pw = (floatV)(1.0f);
+        for (int k = 1; k < K; k += 2)
+            pw *= f;
+        const floatV e = tw[t] * pw * expNegV(-0.5f * d2 * inv) * loadV(F + (K + 1) * n, nrow, xx0, W);
+        sumW += e;
+        for (int k = 0; k < K; k++)
+            acc[k] += e * (f * mu[k] + (1.0f - f) * cen[k]);
+    }
+    storeV(sumW, sums, row, x0, W);
+    for (int k = 0; k < K; k++)
+        storeV(acc[k], sums + (k + 1) * n, row, x0, W);
+}
+
+// G_theta = weighted gradient / sum of weights; 0 at missing samples.
+__kernel void smooth_finish(__global const float* sums, __global const float* valid, __global float* G, int W, int H)
+{
+    const int x = get_global_id(0), y = get_global_id(1);
+    if (x >= W || y >= H)
+        return;
+    const int n = W * H, i = y * W + x;
+    const bool ok = valid[i] != 0.0f;
+    for (int k = 0; k < K; k++)
+        G[k * n + i] = ok ? sums[(k + 1) * n + i] / sums[i] : 0.0f;
+}
+
+// Level 0 of the min-max stack of component k; missing samples are neutral.
+__kernel void stack_init(__global const float* G, __global const float* valid, __global float* mn,
+                         __global float* mx, int W, int H, int k)
+{
+    const int x = get_global_id(0), y = get_global_id(1);
+    if (x >= W || y >= H)
+        return;
+    const int i = y * W + x;
+    const bool ok = valid[i] != 0.0f;
+    const float v = G[k * W * H + i];
+    mn[i] = ok ? v : INFINITY;
+    mx[i] = ok ? v : -INFINITY;
+}
+
+// Min and max at offsets {-d, 0, +d} along x (axis 1) or y (axis 0), offsets outside ignored.
+__kernel void stack_axis(__global const float* mnIn, __global const float* mxIn, __global float* mnOut,
+                         __global float* mxOut, int W, int H, int d, int axis)
+{
+    const int x = get_global_id(0), y = get_global_id(1);
+    if (x >= W || y >= H)
+        return;
+    const int i = y * W + x;
+    const int pos = axis ? x : y, size = axis ? W : H, o = axis ? d : d * W;
+    float a = mnIn[i], b = mxIn[i];
+    if (pos - d >= 0)
+    {
+        a = min(a, mnIn[i - o]);
+        b = max(b, mxIn[i - o]);
+    }
+    if (pos + d < size)
+    {
+        a = min(a, mnIn[i + o]);
+        b = max(b, mxIn[i + o]);
+    }
+    mnOut[i] = a;
+    mxOut[i] = b;
+}
+
+// Eq. 10 per component with "<=": a sample that fails level `level` keeps level - 1.
+__kernel void stack_test(__global const float* G, __global const float* mn, __global const float* mx,
+                         __global int* best, int W, int H, int k, int level, float R)
+{
+    const int x = get_global_id(0), y = get_global_id(1);
+    if (x >= W || y >= H)
+        return;
+    const int i = y * W + x;
+    if (best[i] < level)
+        return;
+    const float v = G[k * W * H + i];
+    if (mx[i] > v + R || mn[i] < v - R)
+        best[i] = level - 1;
+}
+
+// Best level -> region half-width; -1 at missing samples.
+__kernel void region_radius(__global const int* best, __global const float* valid, __global const int* levelRadius,
+                            __global int* radius, int W, int H)
+{
+    const int x = get_global_id(0), y = get_global_id(1);
+    if (x >= W || y >= H)
+        return;
+    const int i = y * W + x;
+    radius[i] = valid[i] != 0.0f ? levelRadius[best[i]] : -1;
+}
+
+// Eqs. 6-9: the detail against the plane tilted by G_theta, averaged over the taps of the region
+// (Chebyshev norm <= the sample's radius), added to the sample. Missing samples keep their value
+// (the host restores the original).
+__kernel void detail(__global const float* I, __global const float* G, __global const int* radius,
+                     __global const float* valid, __global float* out, __global const int* tdx, __global const int* tdy,
+                     __global const float* tw, __global const float* tcheb, __global const int* endForRadius,
+                     int W, int H, float negInv)
+{
+    const int x0 = get_global_id(0) * VW, y = get_global_id(1);
+    if (x0 >= W || y >= H)
+        return;
+    const int n = W * H, row = y * W;
+    int rho[VW];
+    int rhoMax = -1;
+    for (int l = 0; l < VW; l++)
+    {
+        rho[l] = x0 + l < W ? radius[row + x0 + l] : -1;
+        rhoMax = max(rhoMax, rho[l]);
+    }
+    floatV cen[C], gx[C], gy[C], acc[C];
+    for (int c = 0; c < C; c++)
+    {
+        cen[c] = loadV(I + c * n, row, x0, W);
+        gx[c] = loadV(G + (c * 2) * n, row, x0, W);
+        gy[c] = loadV(G + (c * 2 + 1) * n, row, x0, W);
+        acc[c] = (floatV)(0.0f);
+    }
+    if (rhoMax < 0)
+    {
+        for (int c = 0; c < C; c++)
+            storeV(cen[c], out + c * n, row, x0, W);
+        return;
+    }
+    float rf[VW];
+    for (int l = 0; l < VW; l++)
+        rf[l] = (float)rho[l];
+    const floatV rad = vload8(0, rf);
+    floatV sumW = (floatV)(0.0f);
+    const int count = endForRadius[rhoMax];
+    for (int t = 0; t < count; t++)
+    {
+        const int yy = y + tdy[t];
+        if (yy < 0 || yy >= H)
+            continue;
+        const int nrow = yy * W, xx0 = x0 + tdx[t];
+        const float zx = (float)tdx[t], zy = (float)tdy[t];
+        floatV det[C];
+        floatV d2 = (floatV)(0.0f);
+        for (int c = 0; c < C; c++)
+        {
+            floatV p = cen[c];
+            p += gx[c] * zx;
+            p += gy[c] * zy;
+            det[c] = loadV(I + c * n, nrow, xx0, W) - p;
+            d2 += det[c] * det[c];
+        }
+        floatV w = tw[t] * expNegV(d2 * negInv);
+        w = select((floatV)(0.0f), w, rad >= tcheb[t]);
+        w *= loadV(valid, nrow, xx0, W);
+        sumW += w;
+        for (int c = 0; c < C; c++)
+            acc[c] += w * det[c];
+    }
+    for (int c = 0; c < C; c++)
+    {
+        // Missing samples (radius -1) have no weight: they keep their value.
+        const floatV o = select(cen[c] + acc[c] / sumW, cen[c], rad < 0.0f);
+        storeV(o, out + c * n, row, x0, W);
+    }
+}
+
+// C planes -> interleaved CV_32FC(C); missing samples take the input's value.
+__kernel void finish(__global const float* out, __global const float* valid, __global const float* src,
+                     __global float* dst, int W, int H)
+{
+    const int x = get_global_id(0), y = get_global_id(1);
+    if (x >= W || y >= H)
+        return;
+    const int n = W * H, i = y * W + x;
+    const bool ok = valid[i] != 0.0f;
+    for (int c = 0; c < C; c++)
+        dst[i * C + c] = ok ? out[c * n + i] : src[i * C + c];
+}
