@@ -20,6 +20,11 @@ packages=(
     # the standalone Python binding's tests, and the evaluation tools in ../shared/tools, run on
     # Debian's python3 with numpy and cv2
     python3-opencv
+    # the OpenCL path's test on a CPU device: the ICD loader, PoCL's CPU driver, and clinfo to
+    # list the devices
+    ocl-icd-libopencl1 pocl-opencl-icd clinfo
+    # the plots of doc/fast_mode.md (scripts/plot_speed.py)
+    python3-matplotlib
 )
 
 if [ "$(id -u)" -eq 0 ]; then

@@ -12,6 +12,13 @@ endif()
 target_compile_definitions(opencv_test_trilateral PRIVATE "TRILATERAL_SHARED_DIR=\"${TRILATERAL_SHARED_DIR}\"")
 gtest_discover_tests(opencv_test_trilateral DISCOVERY_MODE PRE_TEST)
 
+# The OpenCL path once more on a CPU device (Debian's PoCL, scripts/install_deps.sh), which
+# OpenCV does not pick by default; a failing OpenCL path is an error here, not a fall-back.
+# Without an OpenCL device the tests skip with a message.
+add_test(NAME opencl_cpu_device COMMAND opencv_test_trilateral "--gtest_filter=Trilateral_OpenCL.*")
+set_tests_properties(opencl_cpu_device PROPERTIES
+  ENVIRONMENT "OPENCV_OPENCL_DEVICE=:CPU:;OPENCV_TRILATERAL_OPENCL_STRICT=1")
+
 # Install into a temporary prefix, then build and run a downstream program with find_package and
 # with pkg-config, import the Python package from the prefix, and embed the module with
 # add_subdirectory and FetchContent (test/downstream).

@@ -11,6 +11,8 @@
 #include "ocl_filter.hpp"
 #include "window.hpp"
 
+#include "opencv2/core/ocl.hpp"
+
 namespace cv {
 namespace trilateral {
 namespace impl {
@@ -231,12 +233,18 @@ bool overlaps(const Mat& a, const Mat& b)
 
 /** The OpenCL path: the parameters from the same statistics as the CPU path (on the host), the
 stages on the device. */
-bool oclFilter(InputArray srcArr, OutputArray dstArr, double sigmaSpace, double beta, int tuning,
-               const TrilateralParams& overrides, const FilterOptions& opt, Maps* maps, TrilateralParams& P)
+//! Whether the OpenCL path takes the signal: a 2-D image of 2 x 2 or more, not CV_64F, untiled.
+bool oclSuits(InputArray srcArr, const FilterOptions& opt)
 {
     if (srcArr.dims() > 2 || srcArr.rows() < 2 || srcArr.cols() < 2 || srcArr.depth() == CV_64F)
         return false;
-    if (opt.tileSize > 0 && (srcArr.rows() > opt.tileSize || srcArr.cols() > opt.tileSize))
+    return opt.tileSize == 0 || (srcArr.rows() <= opt.tileSize && srcArr.cols() <= opt.tileSize);
+}
+
+bool oclFilter(InputArray srcArr, OutputArray dstArr, double sigmaSpace, double beta, int tuning,
+               const TrilateralParams& overrides, const FilterOptions& opt, Maps* maps, TrilateralParams& P)
+{
+    if (!oclSuits(srcArr, opt))
         return false;
     {
         const Mat host = srcArr.getUMat().getMat(ACCESS_READ);
@@ -263,6 +271,16 @@ TrilateralParams filterImpl(InputArray srcArr, OutputArray dstArr, double sigmaS
     if (srcArr.isUMat() && dstArr.isUMat())
     {
         TrilateralParams P;
+        // OPENCV_TRILATERAL_OPENCL_STRICT=1 (the module's OpenCL test): a failure of the OpenCL
+        // path is an error instead of a silent fall-back to the CPU path.
+        static const bool strict = std::getenv("OPENCV_TRILATERAL_OPENCL_STRICT") != nullptr &&
+                                   std::string(std::getenv("OPENCV_TRILATERAL_OPENCL_STRICT")) == "1";
+        if (strict && ocl::useOpenCL() && oclSuits(srcArr, opt))
+        {
+            if (!oclFilter(srcArr, dstArr, sigmaSpace, beta, tuning, overrides, opt, maps, P))
+                CV_Error(Error::OpenCLApiCallError, "the OpenCL path of trilateralFilter failed");
+            return P;
+        }
         CV_OCL_RUN_(true, oclFilter(srcArr, dstArr, sigmaSpace, beta, tuning, overrides, opt, maps, P), P)
     }
     Mat src = checkedSignal(srcArr, sigmaSpace, beta, tuning, overrides);
