@@ -4,7 +4,8 @@
 
 // Filters an image (anything cv::imread reads, .hdr and .exr included) with the trilateral filter.
 //
-//   trilateral_filter INPUT OUTPUT [--sigma=S] [--beta=B] [--tuning=paper|noise] [--regions=FILE] [--bench]
+//   trilateral_filter INPUT OUTPUT [--sigma=S] [--beta=B] [--tuning=paper|noise] [--fast] [--tile=N]
+//                     [--regions=FILE] [--bench]
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/utility.hpp>
@@ -26,6 +27,8 @@ const char* keys =
     "{sigma      | 4      | spatial sigma of the filter, in pixels (the one user parameter)}"
     "{beta       | 0.15   | beta of Eq. 11 in (0, 1]}"
     "{tuning     | noise  | parameter derivation: 'paper' (Sec. 3.3 as written) or 'noise' (with a noise floor)}"
+    "{fast       |        | the fast approximation (TrilateralFilter::setFast): log(sigma) cells instead of sigma^2 taps}"
+    "{tile       | 0      | filter in tiles of this many pixels (bounded memory, the same result; 0: untiled)}"
     "{regions    |        | also write a false-colour picture of the adaptive region radius to this file}"
     "{bench      |        | time the filter beside cv::bilateralFilter with the same spatial sigma and window}"
     "{repeat     | 5      | timing runs for --bench (the median is printed)}"
@@ -46,7 +49,7 @@ int run(int argc, char** argv)
 {
     sample::ArgParser parser(argc, argv, keys, "Trilateral filter (Choudhury & Tumblin 2003) of an image.",
                              "trilateral_filter INPUT OUTPUT [--sigma=4] [--beta=0.15] [--tuning=noise|paper] "
-                             "[--regions=FILE] [--bench]");
+                             "[--fast] [--tile=N] [--regions=FILE] [--bench]");
     if (parser.helpRequested())
         return 0;
     const std::string input = parser.get<std::string>("@input");
@@ -56,6 +59,8 @@ int run(int argc, char** argv)
     const std::string tuningName = parser.oneOf("tuning", {"noise", "paper"});
     const std::string regions = parser.get<std::string>("regions");
     const bool bench = parser.has("bench");
+    const bool fast = parser.get<bool>("fast");
+    const int tile = parser.get<int>("tile", sample::Range::atLeast(0));
     const int repeat = parser.get<int>("repeat", sample::Range::atLeast(1));
     if (input.empty() || (output.empty() && !bench))
         throw sample::UsageError(input.empty() ? "no INPUT image" : "no OUTPUT image (only --bench runs without one)");
@@ -80,21 +85,26 @@ int run(int argc, char** argv)
         throw sample::UsageError(input + " holds floating-point data: write it to .exr, .hdr, .tif or .pfm, not ." +
                                  sample::lowerExtension(output));
 
+    if (!regions.empty() && tile > 0)
+        throw sample::UsageError("--regions needs the untiled filter (the tiled mode keeps no region map)");
     cv::Ptr<cv::trilateral::TrilateralFilter> filter = cv::trilateral::createTrilateralFilter(sigma, beta, tuning);
+    filter->setFast(fast);
+    filter->setTileSize(tile);
     cv::Mat dst;
     const double ms = sample::medianTimeMs([&] { filter->filter(src, dst); }, 1);
     const cv::trilateral::TrilateralParams p = filter->getUsedParams();
     cv::Mat radius;
     filter->getRegionRadius(radius);
-    cv::Mat validRadius = radius >= 0;
     std::cout << input << ": " << src.cols << "x" << src.rows << ", " << src.channels() << " channel(s), "
-              << cv::typeToString(src.type()) << "\n"
+              << cv::typeToString(src.type()) << (fast ? ", fast mode" : "")
+              << (tile > 0 ? ", tiles of " + std::to_string(tile) : std::string()) << "\n"
               << "  sigmaSpace " << p.sigmaSpace << ", sigmaGradient " << p.sigmaGradient
               << ", regionThreshold " << p.regionThreshold << ", sigmaRange " << p.sigmaRange
               << ", window radius " << p.windowRadius << ", max level " << p.maxRegionLevel
-              << ", noise " << p.noiseSigma << "\n"
-              << "  mean region radius " << cv::mean(radius, validRadius)[0]
-              << " px, filtered in " << ms << " ms\n";
+              << ", noise " << p.noiseSigma << "\n  ";
+    if (!radius.empty())
+        std::cout << "mean region radius " << cv::mean(radius, radius >= 0)[0] << " px, ";
+    std::cout << "filtered in " << ms << " ms\n";
 
     if (!output.empty() && !cv::imwrite(output, dst))
     {
@@ -123,11 +133,12 @@ int run(int argc, char** argv)
         cv::minMaxLoc(b.reshape(1), &minV, &maxV);
         const double sigmaColor = b.depth() == CV_8U ? 30.0 : 0.1 * (maxV - minV);
         cv::Mat out;
-        const double tTri = sample::medianTimeMs([&] { cv::trilateral::trilateralFilter(b, out, sigma, beta, tuning); }, repeat);
+        const double tTri = sample::medianTimeMs([&] {
+            cv::trilateral::trilateralFilter(b, out, sigma, beta, tuning, fast, tile); }, repeat);
         const double tBil = sample::medianTimeMs([&] { cv::bilateralFilter(b, out, d, sigmaColor, sigma); }, repeat);
         std::cout << "bench (" << cv::typeToString(b.type()) << ", " << cv::getNumThreads() << " threads, median of "
                   << repeat << "):\n"
-                  << "  trilateralFilter(sigma=" << sigma << ")            " << tTri << " ms\n"
+                  << "  trilateralFilter(sigma=" << sigma << (fast ? ", fast" : "") << ")            " << tTri << " ms\n"
                   << "  bilateralFilter(d=" << d << ", sigmaSpace=" << sigma << ")  " << tBil << " ms\n"
                   << "  ratio trilateral / bilateral  " << tTri / tBil << "\n";
     }

@@ -58,6 +58,9 @@ expect 2 "^error: --sigma needs a number, got 'abc'$" -- "$filter" "$work/ldr.pn
 expect 2 "^error: --beta must be in \(0, 1\], got 1.5$" -- "$filter" "$work/ldr.png" "$work/out.png" --beta=1.5
 expect 2 "^error: --tuning must be 'noise' or 'paper', got 'fast'$" -- "$filter" "$work/ldr.png" "$work/out.png" --tuning=fast
 expect 2 "no OUTPUT image" -- "$filter" "$work/ldr.png"
+expect 2 "^error: --tile must be >= 0, got -2$" -- "$filter" "$work/ldr.png" "$work/out.png" --tile=-2
+expect 2 "^error: --fast takes no value, or true/false; got 'yes'$" -- "$filter" "$work/ldr.png" "$work/out.png" --fast=yes
+expect 2 "^error: --regions needs the untiled filter" -- "$filter" "$work/ldr.png" "$work/out.png" --tile=64 --regions="$work/r.png"
 expect 2 "no image format for" -- "$filter" "$work/ldr.png" "$work/out.xyz"
 expect 2 "^error: --gamma must be > 0, got 0$" -- "$tonemap" "$hdr" "$work/out.png" --gamma=0
 expect 2 "^error: --crop needs X,Y,W,H as four integers" -- "$tonemap" "$hdr" "$work/out.png" --compare="$work/c.jpg" --crop=a,b,c,d
@@ -112,6 +115,7 @@ read -r _ passed failures < "$work/counts"
 echo "--- and a good run"
 expect 0 "" 0 -- "$mesh" "$work/grid.obj" "$work/out.ply" --solver=closed
 expect 0 "" 0 -- "$filter" "$work/ldr.png" "$work/out.png" --sigma=2
+expect 0 "" 0 -- "$filter" "$work/ldr.png" "$work/out.png" --sigma=2 --fast --tile=128
 
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]

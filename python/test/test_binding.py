@@ -122,6 +122,10 @@ class ErrorsTest(unittest.TestCase):
             tri.trilateralFilter(src.astype(np.uint32), 3.0)
         with self.assertRaisesRegex(cv2.error, 'gamma'):
             tri.createTonemapTrilateral().setGamma(-1.0)
+        with self.assertRaisesRegex(cv2.error, "'fast' is not convertable to bool"):
+            tri.trilateralFilter(src, 3.0, fast=0.5)
+        with self.assertRaisesRegex(cv2.error, "'tileSize' is required to be an integer"):
+            tri.trilateralFilter(src, 3.0, tileSize='big')
         with self.assertRaises(TypeError):
             tri.trilateralFilter(src, 3.0, nonsense=1)
 
@@ -162,7 +166,9 @@ class ClassesTest(unittest.TestCase):
         self.assertAlmostEqual(tm.getSaturation(), 0.7, places=6)
         m = tri.createTrilateralMeshFilter()
         self.assertEqual((m.getSigmaSpace(), m.getSolver(), m.getIterations()), (0.0, tri.TRILATERAL_MESH_SOLVER_AUTO, -1))
-        self.assertIn('trilateralFilter(src, sigmaSpace[, dst[, beta[, tuning]]]) -> dst', tri.trilateralFilter.__doc__)
+        self.assertEqual((f.getFast(), f.getTileSize()), (False, 0))
+        self.assertIn('trilateralFilter(src, sigmaSpace[, dst[, beta[, tuning[, fast[, tileSize]]]]]) -> dst',
+                      tri.trilateralFilter.__doc__)
 
     def test_stage_times(self):
         tm = tri.createTonemapTrilateral()

@@ -85,6 +85,23 @@ PERF_TEST_P(TrilateralVsBilateral, trilateralFilter, TRILATERAL_PERF_PARAMS)
     SANITY_CHECK_NOTHING();
 }
 
+// The fast mode (TrilateralFilter::setFast) on the same scenes.
+PERF_TEST_P(TrilateralVsBilateral, trilateralFilterFast, TRILATERAL_PERF_PARAMS)
+{
+    const Size size = get<0>(GetParam());
+    const int type = get<1>(GetParam());
+    const double sigma = get<2>(GetParam());
+    const Scene scene = makeScene(size, type);
+    Mat dst(size, type);
+
+    declare.in(scene.noisy).out(dst);
+
+    TEST_CYCLE() cv::trilateral::trilateralFilter(scene.noisy, dst, sigma, 0.15, TRILATERAL_TUNING_NOISE_AWARE, true);
+
+    expectDenoised(scene, dst);
+    SANITY_CHECK_NOTHING();
+}
+
 PERF_TEST_P(TrilateralVsBilateral, bilateralFilter, TRILATERAL_PERF_PARAMS)
 {
     const Size size = get<0>(GetParam());
@@ -100,6 +117,57 @@ PERF_TEST_P(TrilateralVsBilateral, bilateralFilter, TRILATERAL_PERF_PARAMS)
     declare.in(scene.noisy).out(dst);
 
     TEST_CYCLE() cv::bilateralFilter(scene.noisy, dst, d, sigmaColor, sigma);
+
+    expectDenoised(scene, dst);
+    SANITY_CHECK_NOTHING();
+}
+
+// Time against sigma for the exact filter, the fast mode and cv::bilateralFilter (same sigma and
+// window), on 1024x768: the exact filter and the bilateral filter grow with sigma^2, the fast mode
+// with log(sigma) (doc/fast_mode.md).
+typedef tuple<int, double> Mode_Sigma;
+typedef TestBaseWithParam<Mode_Sigma> TrilateralSigma;
+
+PERF_TEST_P(TrilateralSigma, filter, Combine(Values(0, 1, 2), Values(2.0, 4.0, 8.0, 16.0)))
+{
+    const int mode = get<0>(GetParam());   // 0: exact, 1: fast, 2: cv::bilateralFilter
+    const double sigma = get<1>(GetParam());
+    const Scene scene = makeScene(szXGA, CV_32FC1);
+    Mat dst(szXGA, CV_32FC1);
+    const int d = 2 * stages::deriveParams(scene.noisy, sigma, 0.15, TRILATERAL_TUNING_NOISE_AWARE).windowRadius + 1;
+
+    declare.in(scene.noisy).out(dst);
+
+    TEST_CYCLE()
+    {
+        if (mode == 2)
+            cv::bilateralFilter(scene.noisy, dst, d, 0.1, sigma);
+        else
+            cv::trilateral::trilateralFilter(scene.noisy, dst, sigma, 0.15, TRILATERAL_TUNING_NOISE_AWARE, mode == 1);
+    }
+
+    expectDenoised(scene, dst);
+    SANITY_CHECK_NOTHING();
+}
+
+// Time per pixel against image size, 0.3 to 16 megapixels: flat when the filter neither runs out
+// of cache nor pays per-image costs (the figures in doc/fast_mode.md come from trilateral_bench
+// scaling, which divides by the pixel count).
+typedef tuple<Size, bool> Size_Fast;
+typedef TestBaseWithParam<Size_Fast> TrilateralScaling;
+
+PERF_TEST_P(TrilateralScaling, filter,
+            Combine(Values(szVGA, szXGA, sz1080p, Size(2560, 1920), Size(4096, 3072), Size(4608, 3456)),
+                    Values(false, true)))
+{
+    const Size size = get<0>(GetParam());
+    const bool fast = get<1>(GetParam());
+    const Scene scene = makeScene(size, CV_32FC1);
+    Mat dst(size, CV_32FC1);
+
+    declare.in(scene.noisy).out(dst).time(60);
+
+    TEST_CYCLE() cv::trilateral::trilateralFilter(scene.noisy, dst, 4.0, 0.15, TRILATERAL_TUNING_NOISE_AWARE, fast);
 
     expectDenoised(scene, dst);
     SANITY_CHECK_NOTHING();

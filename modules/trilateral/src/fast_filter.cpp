@@ -260,7 +260,8 @@ int FastCells::boxSize(int level, int windowRadius) const
     if (level <= denseLevels)
         return 1;
     const int width = stages::stackLevelRadius(level, windowRadius) - stages::stackLevelRadius(level - 1, windowRadius);
-    const int size = std::max(1, (width + cellsPerRing - 1) / cellsPerRing);
+    int size = std::max(1, (width + cellsPerRing - 1) / cellsPerRing);
+    if (getenv("TRI_EXP_BOXDIV")) size = std::max(1, size / atoi(getenv("TRI_EXP_BOXDIV")));   // EXPERIMENT
     return size % 2 ? size : size - 1;
 }
 

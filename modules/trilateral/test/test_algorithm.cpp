@@ -104,6 +104,8 @@ TEST(Trilateral_Algorithm, write_read_round_trip)
     f->setRegionThreshold(0.125);
     f->setSigmaRange(2.0);
     f->setMaxRegionLevel(3);
+    f->setFast(true);
+    f->setTileSize(300);
     FileStorage fs(".yml", FileStorage::WRITE | FileStorage::MEMORY);
     fs << "trilateral" << "{";
     f->write(fs);
@@ -119,7 +121,16 @@ TEST(Trilateral_Algorithm, write_read_round_trip)
     EXPECT_EQ(g->getRegionThreshold(), 0.125);
     EXPECT_EQ(g->getSigmaRange(), 2.0);
     EXPECT_EQ(g->getMaxRegionLevel(), 3);
+    EXPECT_TRUE(g->getFast());
+    EXPECT_EQ(g->getTileSize(), 300);
     EXPECT_EQ(g->getDefaultName(), "opencv_trilateral_TrilateralFilter");
+    // A file written before the fast and tiled modes reads as their defaults.
+    FileStorage old("%YAML:1.0\nf: { name: opencv_trilateral_TrilateralFilter, sigmaSpace: 2., beta: 0.15, "
+                    "tuning: 1, sigmaGradient: 0., regionThreshold: 0., sigmaRange: 0., maxRegionLevel: -1 }\n",
+                    FileStorage::READ | FileStorage::MEMORY);
+    g->read(old["f"]);
+    EXPECT_FALSE(g->getFast());
+    EXPECT_EQ(g->getTileSize(), 0);
 }
 
 TEST(Trilateral_Algorithm, noise_estimate)

@@ -102,6 +102,34 @@ class trilateral_test(NewOpenCVTests):
         self.assertEqual(int(f.getRegionRadius().max()), 0)
         np.testing.assert_array_equal(dst, src)
 
+    def test_fast_and_tiled_modes(self):
+        clean, src = noisy_step(96, 160)
+        exact = cv.trilateral.trilateralFilter(src, 6.0)
+        fast = cv.trilateral.trilateralFilter(src, 6.0, fast=True)
+        peak = float(exact.max() - exact.min())
+        psnr = 20 * np.log10(peak / float(np.sqrt(np.mean((fast - exact) ** 2))))
+        self.assertGreater(psnr, 40.0)
+        ramp = plane(40, 50, 0.02, -0.01, 0.3)
+        self.assertLess(np.abs(cv.trilateral.trilateralFilter(ramp, 8.0, fast=True) - ramp).max(), 1e-5)
+        # Tiles give the untiled result exactly, in both modes.
+        for f in (False, True):
+            whole = cv.trilateral.trilateralFilter(src, 3.0, fast=f)
+            tiled = cv.trilateral.trilateralFilter(src, 3.0, fast=f, tileSize=40)
+            np.testing.assert_array_equal(tiled, whole)
+
+        a = cv.trilateral.createTrilateralFilter(3.0)
+        self.assertFalse(a.getFast())
+        self.assertEqual(a.getTileSize(), 0)
+        a.setFast(True)
+        a.setTileSize(40)
+        self.assertTrue(a.getFast())
+        self.assertEqual(a.getTileSize(), 40)
+        np.testing.assert_array_equal(a.filter(src), cv.trilateral.trilateralFilter(src, 3.0, fast=True))
+        with self.assertRaisesRegex(cv.error, 'tileSize'):
+            a.setTileSize(-1)
+        with self.assertRaisesRegex(cv.error, 'tileSize'):
+            cv.trilateral.trilateralFilter(src, 3.0, tileSize=-3)
+
     def test_params_and_tuning(self):
         p = cv.trilateral.TrilateralParams()
         p.sigmaRange = 0.25

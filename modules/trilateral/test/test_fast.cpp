@@ -1,0 +1,174 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// The fast mode keeps what the exact filter guarantees (ramps, constants, sharp steps, missing
+// samples) and stays close to the exact result where it approximates it.
+
+#include "test_precomp.hpp"
+
+namespace opencv_test { namespace {
+
+const int kNoiseAware = TRILATERAL_TUNING_NOISE_AWARE;
+
+void fastFilter(const Mat& src, Mat& dst, double sigma)
+{
+    trilateralFilter(src, dst, sigma, 0.15, kNoiseAware, true);
+}
+
+double maxAbsDiff(const Mat& a, const Mat& b)
+{
+    Mat da, db;
+    a.convertTo(da, CV_64F);
+    b.convertTo(db, CV_64F);
+    const int n = (int)(a.total() * a.channels());
+    return cv::norm(Mat(1, n, CV_64F, da.data), Mat(1, n, CV_64F, db.data), NORM_INF);
+}
+
+double rmse(const Mat& a, const Mat& b)
+{
+    return cv::norm(a, b, NORM_L2) / std::sqrt((double)(a.total() * a.channels()));
+}
+
+Mat linearSignal(const std::vector<int>& sizes, int depth, const std::vector<double>& slope, double offset)
+{
+    Mat m((int)sizes.size(), sizes.data(), CV_64F);
+    std::vector<int> idx(sizes.size(), 0);
+    for (size_t i = 0; i < m.total(); i++)
+    {
+        size_t r = i;
+        double v = offset;
+        for (int a = (int)sizes.size() - 1; a >= 0; a--)
+        {
+            idx[a] = (int)(r % sizes[a]);
+            r /= sizes[a];
+            v += slope[a] * idx[a];
+        }
+        m.ptr<double>()[i] = v;
+    }
+    Mat out;
+    m.convertTo(out, depth);
+    return out;
+}
+
+//! Tilted planes with steps between them (values in [0, 1]) and a noisy copy.
+void planarScene(Size size, double noise, Mat& clean, Mat& noisy)
+{
+    clean.create(size, CV_32F);
+    for (int y = 0; y < size.height; y++)
+        for (int x = 0; x < size.width; x++)
+        {
+            const float u = (x + 0.5f) / size.width, v = (y + 0.5f) / size.height;
+            const int piece = (int)std::floor((u + 1.5f * v) * 2.0f);
+            clean.at<float>(y, x) = 0.2f + 0.25f * (piece % 3) + (piece % 2 ? 0.3f * u : -0.2f * v);
+        }
+    Mat n(size, CV_32F);
+    RNG rng(77);
+    rng.fill(n, RNG::NORMAL, 0, noise);
+    noisy = clean + n;
+}
+
+TEST(Trilateral_Fast, ramp_is_a_fixed_point)
+{
+    struct Case { std::vector<int> sizes; std::vector<double> slope; };
+    const std::vector<Case> cases = {
+        {{1, 400}, {0, 0.37}},
+        {{70, 90}, {0.013, -0.41}},
+        {{16, 18, 20}, {0.2, -0.05, 0.7}}
+    };
+    for (const Case& c : cases)
+        for (int depth : {CV_32F, CV_64F})
+            for (double sigma : {3.0, 8.0})
+            {
+                SCOPED_TRACE(cv::format("dims %d depth %d sigma %g", (int)c.sizes.size(), depth, sigma));
+                const Mat src = linearSignal(c.sizes, depth, c.slope, 5.0);
+                Mat dst;
+                fastFilter(src, dst, sigma);
+                double range = 0;
+                for (size_t a = 0; a < c.sizes.size(); a++)
+                    range += std::abs(c.slope[a]) * (c.sizes[a] - 1);
+                EXPECT_LE(maxAbsDiff(src, dst), (depth == CV_32F ? 2e-5 : 1e-11) * (range + 5.0));
+            }
+    const Mat ints = linearSignal({50, 60}, CV_16U, {2, 1}, 10);
+    Mat out;
+    fastFilter(ints, out, 5.0);
+    EXPECT_EQ(maxAbsDiff(ints, out), 0.0);
+}
+
+TEST(Trilateral_Fast, step_edge_stays_sharp)
+{
+    Mat img(48, 80, CV_8UC1, Scalar(40));
+    img.colRange(37, 80).setTo(200);
+    Mat out;
+    fastFilter(img, out, 6.0);
+    for (int y = 0; y < img.rows; y++)
+    {
+        int width = 0;
+        for (int x = 0; x < img.cols; x++)
+        {
+            const int v = out.at<uchar>(y, x);
+            width += v > 40 + 16 && v < 200 - 16;
+        }
+        ASSERT_LE(width, 1) << "row " << y;
+    }
+}
+
+TEST(Trilateral_Fast, close_to_the_exact_filter)
+{
+    // Noisy tilted planes: the fast result is within 40 dB of the exact one and removes the
+    // noise nearly as well.
+    Mat clean, noisy;
+    planarScene(Size(240, 180), 0.03, clean, noisy);
+    for (double sigma : {3.0, 6.0, 12.0})
+    {
+        Mat exact, fast;
+        trilateralFilter(noisy, exact, sigma);
+        fastFilter(noisy, fast, sigma);
+        double mn, mx;
+        minMaxLoc(exact, &mn, &mx);
+        const double psnr = 20 * std::log10((mx - mn) / rmse(fast, exact));
+        EXPECT_GE(psnr, 40.0) << "sigma " << sigma;
+        EXPECT_LT(rmse(fast, clean), 1.25 * rmse(exact, clean)) << "sigma " << sigma;
+        EXPECT_LT(rmse(fast, clean), 0.5 * rmse(noisy, clean)) << "sigma " << sigma;
+    }
+}
+
+TEST(Trilateral_Fast, equals_the_exact_filter_within_the_dense_rings)
+{
+    // A window of radius 1 lies in the rings the fast mode keeps one offset per cell: the same
+    // taps; only the order of the operations of the gradient's range term differs.
+    Mat clean, noisy;
+    planarScene(Size(60, 50), 0.02, clean, noisy);
+    Mat exact, fast;
+    trilateralFilter(noisy, exact, 0.3);
+    fastFilter(noisy, fast, 0.3);
+    EXPECT_LE(maxAbsDiff(exact, fast), 1e-5);
+}
+
+TEST(Trilateral_Fast, colour_and_missing_samples)
+{
+    Mat clean, noisy;
+    planarScene(Size(90, 70), 0.02, clean, noisy);
+    Mat colour;
+    merge(std::vector<Mat>{noisy, noisy * 0.5 + 0.2, noisy * 0.8}, colour);
+    colour.at<Vec3f>(20, 30)[2] = std::numeric_limits<float>::quiet_NaN();
+    Mat exact, fast;
+    trilateralFilter(colour, exact, 4.0);
+    fastFilter(colour, fast, 4.0);
+    EXPECT_TRUE(cvIsNaN(fast.at<Vec3f>(20, 30)[2]));
+    EXPECT_EQ(fast.at<Vec3f>(20, 30)[0], colour.at<Vec3f>(20, 30)[0]);
+    exact.at<Vec3f>(20, 30) = fast.at<Vec3f>(20, 30) = Vec3f(0, 0, 0);
+    double mn, mx;
+    minMaxLoc(exact.reshape(1), &mn, &mx);
+    EXPECT_GE(20 * std::log10((mx - mn) / rmse(fast, exact)), 40.0);
+    // The algorithm takes the same path as the free function.
+    Ptr<TrilateralFilter> f = createTrilateralFilter(4.0);
+    EXPECT_FALSE(f->getFast());
+    f->setFast(true);
+    Mat viaAlgorithm;
+    f->filter(colour, viaAlgorithm);
+    viaAlgorithm.at<Vec3f>(20, 30) = Vec3f(0, 0, 0);
+    EXPECT_EQ(maxAbsDiff(viaAlgorithm, fast), 0.0);
+}
+
+}} // namespace
