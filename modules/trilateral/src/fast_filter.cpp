@@ -260,8 +260,9 @@ int FastCells::boxSize(int level, int windowRadius) const
     if (level <= denseLevels)
         return 1;
     const int width = stages::stackLevelRadius(level, windowRadius) - stages::stackLevelRadius(level - 1, windowRadius);
-    int size = std::max(1, (width + cellsPerRing - 1) / cellsPerRing);
-    if (getenv("TRI_EXP_BOXDIV")) size = std::max(1, size / atoi(getenv("TRI_EXP_BOXDIV")));   // EXPERIMENT
+    // The cell's size (odd, so that the box is centred on its tap); half that size was tried and
+    // lost 0.5-2 dB on the tuning images and on noisy synthetic planes.
+    const int size = std::max(1, (width + cellsPerRing - 1) / cellsPerRing);
     return size % 2 ? size : size - 1;
 }
 
