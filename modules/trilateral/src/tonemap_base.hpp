@@ -7,46 +7,91 @@
 
 #include "opencv2/core.hpp"
 
+// The steps of the trilateral base of TonemapTrilateral (see its doxygen), each a unit.
+
 namespace cv {
 namespace trilateral {
 namespace impl {
 
 //! sigma_c_theta of the reduced-resolution trilateral filter, in reduced samples.
 constexpr double kReducedSigma = 3.0;
-//! sigma_s_theta = R >= kGradientRangeFactor * sigma_s / sigma_c_theta (sigma_s per reduced sample).
-constexpr double kGradientRangeFactor = 3.0;
+//! sigma_s_theta = R >= kGradientRangeFactor * sigma_s / sigma_c_theta (sigma_c_theta in samples).
+constexpr double kGradientRangeFactor = 0.3;
+//! sigma_s_theta >= kTextureGradientFactor * (median gradient norm of the reduced samples), and R >= that median.
+constexpr double kTextureGradientFactor = 3.0;
+//! The range Gaussian of the upsampling, in units of sigma_s.
+constexpr double kUpsampleRangeFactor = 0.35;
 
 //! Milliseconds since the tick count t0 (stage times of TonemapTrilateral).
 double msSince(int64 t0);
 
-/** Trilateral base of a CV_32FC1 log-luminance image (see TonemapTrilateral). Returns the reduction
-factor (1: the filter ran at full resolution, without upsampling); `reducedMs` and `upsampleMs`
-receive the time of the two parts. */
-int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta, double sigmaRange,
+//! The reduction factor for a sigma_c_theta in pixels: round(sigma / kReducedSigma), at least 1.
+int reductionFactorFor(double sigmaSpace);
+
+//! A log-luminance image reduced by square cells (see reduceRobust).
+struct ReducedLuminance
+{
+    Mat mean;       //!< CV_32FC1: one sample per cell
+    Mat minority;   //!< CV_32FC4: mean and share of the cell above, mean and share below
+    Mat slope;      //!< CV_32FC2: least-squares slope (d/dx, d/dy) of the cell's inliers, per pixel
+};
+
+/** Reduces log luminance by square cells of `factor` pixels (smaller at the right and bottom
+borders). The inliers of a cell are its values within `range` of the cell's median. Each sample is
+the mean of the inliers of the cell and its neighbours under a tent (linear B-spline) of half-width
+`factor` around the cell's centre: a plain average would put a sample of intermediate value on
+every edge, and a plain cell mean aliases texture finer than the cells into a beat of the base.
+
+The values more than `range` above and below the median are the cell's minorities: for each, the
+mean of its values within `range` of its own median and their share of the cell (0 and 0 where
+there are none). */
+void reduceRobust(const Mat& src, int factor, double range, ReducedLuminance& dst);
+
+/** The trilateral filter of a CV_32FC1 signal through the filter's stages, so that the gradient
+and its spread are computed once: sigma_c_theta = `sigma` (in samples), sigma_s = `sigmaRange`,
+sigma_s_theta = R = max(beta (max G_avg - min G_avg), kGradientRangeFactor sigmaRange / sigma), and
+sigma_s_theta >= kTextureGradientFactor g, R >= g with g the median norm of the samples' gradient
+(texture that the reduction left in the samples must not split the regions).
+`gtheta` receives the smoothed gradient, interleaved as TrilateralFilter::getSmoothedGradient gives
+it (empty for a single sample). */
+void reducedTrilateral(const Mat& lowLum, double sigma, double beta, double sigmaRange, Mat& base, Mat& gtheta);
+
+/** The tilt of every reduced-resolution plane, per axis, in log units per reduced sample: of the
+backward and forward differences of the filtered base, G_theta and 0, the one closest to the
+least-squares slope of the cell's own inlier pixels (`cellSlope`, per pixel). Next to a kink the
+cell's pixels tell which side it is on, and a step's forward difference, which no pixel of either
+side follows, is never taken. */
+Mat planeSlopes(const Mat& lowBase, const Mat& gtheta, const Mat& cellSlope, int factor);
+
+/** Brings a reduced-resolution trilateral result back to the size of `guide`: every reduced
+sample's plane is evaluated at the pixel, weighted by a cubic B-spline of the distance and a range
+Gaussian (standard deviation `range`) of guide - plane; the pixel's own value takes part with
+`selfWeight` (the spatial weights of the planes sum to 1). A cell's plane stands for the share of
+its pixels within sigmaRange of the cell's median; its minorities take part as flat samples with
+their own shares, so that a structure narrower than a cell, or the narrow side of an edge crossing
+it, has samples of its own level.
+
+@param lowBase CV_32FC1 reduced-resolution base, one sample per cell of factor x factor pixels.
+@param lowSlopes CV_32FC2 tilt (d/dx, d/dy) per reduced sample, in log units per reduced sample.
+@param lowMinority CV_32FC4 per cell (ReducedLuminance::minority).
+@param guide CV_32FC1 full-resolution log luminance.
+@param factor reduction factor (cell size in pixels).
+@param base CV_32FC1 output of the guide's size.
+@param range standard deviation of the range Gaussian.
+@param selfWeight weight of the pixel's own value.
+*/
+void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& lowMinority, const Mat& guide,
+                          int factor, Mat& base, double range, double selfWeight);
+
+/** Trilateral base of a CV_32FC1 log-luminance image (see TonemapTrilateral): reduceRobust,
+reducedTrilateral, planeSlopes, upsampleTiltedPlanes. `reduction` is the reduction factor, 0 for
+reductionFactorFor(sigmaSpace); with 1 the filter runs at full resolution, without upsampling.
+Returns the factor used; `reducedMs` and `upsampleMs` receive the time of the two parts. */
+int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta, double sigmaRange, int reduction,
                     double& reducedMs, double& upsampleMs);
 
 /** Durand-Dorsey base: cv::bilateralFilter of the log luminance at full resolution. */
 void bilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double sigmaRange);
-
-/** Brings a reduced-resolution trilateral result back to the size of `guide`: every reduced
-sample's plane is evaluated at the pixel, weighted by a cubic B-spline of the distance and a range
-Gaussian of guide - plane; the pixel's own value takes part with `selfWeight` (the spatial
-weights of the planes sum to 1). A cell's plane stands for the share of its pixels within
-sigmaRange of the cell's median; the values above and below take part as flat samples with their
-own shares, so that a structure narrower than a cell, or the narrow side of an edge crossing it,
-has samples of its own level (without them it takes the far side's plane: a rim one or two pixels
-wide along thin branches against the sky).
-
-@param lowBase CV_32FC1 reduced-resolution base, one sample per cell of factor x factor pixels.
-@param lowSlopes CV_32FC2 tilt (d/dx, d/dy) per reduced sample, in log units per reduced sample.
-@param lowMinority CV_32FC4 per cell: mean and share of the values more than sigmaRange above the
-cell's median, mean and share of those more than sigmaRange below it.
-@param guide CV_32FC1 full-resolution log luminance.
-@param factor reduction factor (cell size in pixels).
-@param base CV_32FC1 output of the guide's size.
-*/
-void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& lowMinority, const Mat& guide,
-                          int factor, Mat& base, double sigmaRange, double selfWeight);
 
 }}} // namespace cv::trilateral::impl
 

@@ -107,6 +107,7 @@ public:
                  "src must have 1 (luminance), 3 (BGR) or 4 (BGRA) channels");
         stageNames_.clear();
         stageMs_.clear();
+        usedReduction_ = 0;
         usedSigma_ = sigmaSpace_ > 0 ? sigmaSpace_ : std::max(1.f, 0.02f * (float)std::max(src.cols, src.rows));
 
         int64 t0 = getTickCount();
@@ -152,8 +153,9 @@ public:
         else
         {
             double reducedMs = 0, upsampleMs = 0;
-            const bool reduced = impl::trilateralBase(logLum, base_, usedSigma_, beta_, sigmaRange_, reducedMs,
-                                                      upsampleMs) > 1;
+            usedReduction_ = impl::trilateralBase(logLum, base_, usedSigma_, beta_, sigmaRange_, reduction_, reducedMs,
+                                                  upsampleMs);
+            const bool reduced = usedReduction_ > 1;
             stageNames_.push_back(reduced ? "base: trilateral filter (reduced resolution)"
                                           : "base: trilateral filter (full resolution)");
             stageMs_.push_back(reducedMs);
@@ -210,6 +212,13 @@ public:
         CV_Check(v, finite(v) && v > 0, "sigmaRange must be finite and > 0 (log10 units)");
         sigmaRange_ = v;
     }
+    int getReductionFactor() const CV_OVERRIDE { return reduction_; }
+    void setReductionFactor(int v) CV_OVERRIDE
+    {
+        CV_CheckGE(v, 0, "reductionFactor must be >= 0 (0: automatic, 1: full resolution)");
+        reduction_ = v;
+    }
+    int getUsedReductionFactor() const CV_OVERRIDE { return usedReduction_; }
     int getBaseFilter() const CV_OVERRIDE { return baseFilter_; }
     void setBaseFilter(int v) CV_OVERRIDE
     {
@@ -242,6 +251,7 @@ public:
            << "sigmaSpace" << sigmaSpace_
            << "beta" << beta_
            << "sigmaRange" << sigmaRange_
+           << "reductionFactor" << reduction_
            << "baseFilter" << baseFilter_;
     }
 
@@ -263,6 +273,8 @@ public:
             setBeta((float)fn["beta"]);
         if (!fn["sigmaRange"].empty())
             setSigmaRange((float)fn["sigmaRange"]);
+        if (!fn["reductionFactor"].empty())
+            setReductionFactor((int)fn["reductionFactor"]);
         if (!fn["baseFilter"].empty())
             setBaseFilter((int)fn["baseFilter"]);
     }
@@ -372,6 +384,7 @@ private:
 
     float gamma_ = 2.2f, contrast_ = 4.f, saturation_ = 0.7f, sigmaSpace_ = 0.f, beta_ = 0.15f, sigmaRange_ = 0.4f;
     int baseFilter_ = TONEMAP_BASE_TRILATERAL;
+    int reduction_ = 0, usedReduction_ = 0;
     Mat base_;
     float usedSigma_ = 0.f;
     std::vector<String> stageNames_;

@@ -59,37 +59,50 @@ and be compressed with the illumination. Here \f$\sigma_s\f$ is set in decades o
 (sigmaRange, default 0.4 as in @cite Durand2002): steps larger than it (illumination edges) go to
 the base, smaller variation (texture) to the detail. The gradient range and the region threshold,
 in log10 units per sample of the filtered (reduced) image, are
-\f$\sigma_{s\theta} = R = \max(\beta\,(\max G_{avg} - \min G_{avg}),\ 3\sigma_s/\sigma_c)\f$,
+\f$\sigma_{s\theta} = R = \max(\beta\,(\max G_{avg} - \min G_{avg}),\ 0.3\,\sigma_s/\sigma_c)\f$,
 with \f$\sigma_c\f$ in the same samples: Eq. 11, bounded below by the gradient change that
-texture of contrast \f$\sigma_s\f$ makes between neighbouring samples (\f$\sigma_c\f$ spans
-about 3 of them), so that the tilt and the region follow the illumination's ramps and not the
-texture. At the default \f$\beta\f$ the bound is the larger term on most photographs; Eq. 11's
-term takes over in scenes crowded with strong edges (foliage against the sky).
+texture of contrast \f$0.3\,\sigma_s\f$ makes across \f$\sigma_c\f$. The bound keeps the regions
+from splitting on residual texture; it is low enough that the bend at the end of a ramp (a change
+of slope of a fraction of \f$\sigma_s\f$ per sample) ends a region, so that the base keeps the
+corner instead of rounding it as a bilateral filter does.
 
 **Reduced resolution.** The filter costs the area of its window per pixel, and a base needs a
 window of a few percent of the image. As @cite Durand2002 proposed, the base is computed on a
 reduced image, here reduced by the integer factor \f$f = \mathrm{round}(\sigma_{c\theta}/3)\f$
-so that \f$\sigma_{c\theta}\f$ spans about 3 samples. Each sample is the mean of the log
-luminance of its \f$f \times f\f$ cell over the values within \f$\sigma_s\f$ of the cell's
-median, so that no sample mixes the two sides of an edge. The trilateral filter's result is brought
-back to full resolution through its own model: every reduced sample j contributes its tilted
-plane \f$P_j(x) = B_j + g_j\cdot(x - x_j)\f$, evaluated at the pixel x and weighted by a cubic
-B-spline of the distance (the 4 x 4 nearest samples), by the share of its cell's pixels within
-\f$\sigma_s\f$ of the median, and by \f$\exp(-(\ell(x) - P_j(x))^2 / 2\sigma_s^2)\f$, in the
-manner of joint bilateral upsampling @cite Kopf2007 . The pixels of the cell more than
-\f$\sigma_s\f$ above the median, and those more than \f$\sigma_s\f$ below it, take part as two
-more, flat samples: their mean, weighted by their share of the cell, the same B-spline and the
-same range Gaussian. A structure narrower than a cell that stands out by more than
-\f$\sigma_s\f$ (a branch against the sky, the lead of a stained-glass window) is thereby split
-by the range scale like any other step, part of it into the base, as a full-resolution range filter
-would; without these samples it would have no sample of its own level and would stay in the
-detail at full contrast. The pixel's own value takes part with the weight of the centre tap of the
-full-resolution filter, \f$1/(2\pi\sigma_{c\theta}^2)\f$, so that a pixel unlike every nearby
-sample stays its own base. The tilt \f$g_j\f$ is \f$G_\theta\f$ limited along each axis by the
-\f$G_\theta\f$ of the two neighbours (minmod): next to a step the forward difference holds the
-step, and such a plane would reach across the edge. Ramps are therefore reproduced exactly, and an
-edge of the base falls where the pixels change, so the upsampling adds no halo. With
-\f$f = 1\f$ (\f$\sigma_{c\theta}\f$ below 4.5 pixels) the filter runs at full resolution.
+(setReductionFactor overrides it) so that \f$\sigma_{c\theta}\f$ spans about 3 samples. The
+inliers of a cell are its values within \f$\sigma_s\f$ of the cell's median; each sample is the
+mean of the inliers under a tent of half-width \f$f\f$ around the cell's centre, so that no
+sample mixes the two sides of an edge and texture finer than the cells does not alias into the
+base. The trilateral filter's result is brought back to full resolution through its own model:
+every reduced sample j contributes its tilted plane \f$P_j(x) = B_j + g_j\cdot(x - x_j)\f$,
+evaluated at the pixel x and weighted by a cubic B-spline of the distance (the 4 x 4 nearest
+samples), by the share of its cell's pixels within \f$\sigma_s\f$ of the median, and by
+\f$\exp(-(\ell(x) - P_j(x))^2 / 2\sigma_u^2)\f$ with \f$\sigma_u = 0.35\,\sigma_s\f$, in the
+manner of joint bilateral upsampling @cite Kopf2007 . The tilt \f$g_j\f$ is, per axis, the one of
+the backward and forward differences of the filtered base, \f$G_\theta\f$ and 0 that is closest to
+the least-squares slope of the cell's own inlier pixels: on a ramp all agree and the plane follows
+the ramp to its ends; in the cell before a bend or a step the cell's pixels pick the difference
+towards their own side, so the plane does not reach across. The narrow \f$\sigma_u\f$ lets a
+pixel beside a steep ramp take the plane of its own side rather than a blend with the ramp's. The
+pixels of the cell more than \f$\sigma_s\f$ above the median, and those more than \f$\sigma_s\f$
+below it, take part as two more, flat samples: each the mean of its values within \f$\sigma_s\f$
+of its own median, weighted by their share of the cell, the same B-spline and the same range
+Gaussian. A structure narrower than a cell that stands out by more than \f$\sigma_s\f$ (a branch
+against the sky, the lead of a stained-glass window) is thereby split by the range scale like any
+other step, part of it into the base, as a full-resolution range filter would. The pixel's own
+value takes part with the weight of the centre tap of the full-resolution filter,
+\f$1/(2\pi\sigma_{c\theta}^2)\f$, so that a pixel unlike every nearby sample stays its own base.
+With \f$f = 1\f$ (\f$\sigma_{c\theta}\f$ below 4.5 pixels, or setReductionFactor(1)) the filter
+runs at full resolution.
+
+**Where this departs from §4.1.** The paper filters the log luminance at full resolution with
+the rules of §3.3. Here: the range scales are in decades as above; the filter runs on the reduced
+image and the upsampling above (its tilts, minority samples and range scale) is this module's;
+the gradient range has the lower bound above. Ramps, ridges and steps of the illumination come
+back without the bands of a bilateral base where they span at least a few reduced samples; a ramp
+only one to three samples wide (a few pixels to about 25 at 1 MP) still leaves bands of 2 to 5%
+of the compressed contrast beside it, smaller than before but larger than a full-resolution
+filter's (the module's README has the table and the test that prints it).
 
 **Input.** CV_32FC3 linear BGR as for the other cv::Tonemap classes; CV_32FC1 (luminance only)
 and CV_32FC4 (BGRA, alpha ignored) are accepted too. The output is CV_32FC3 in [0, 1] (three
@@ -139,6 +152,19 @@ public:
     CV_WRAP virtual float getSigmaRange() const = 0;
     /** @copybrief getSigmaRange @see getSigmaRange */
     CV_WRAP virtual void setSigmaRange(float sigmaRange) = 0;
+
+    /** @brief Reduction factor of the trilateral base: the base is filtered on an image reduced by
+    this integer factor and brought back through its tilted planes (see TonemapTrilateral); 1
+    filters at full resolution (slow for large sigmas: the cost grows with
+    \f$\sigma_{c\theta}^2\f$ per pixel); 0 (default) chooses
+    \f$\mathrm{round}(\sigma_{c\theta}/3)\f$; >= 0. Ignored by TONEMAP_BASE_BILATERAL. */
+    CV_WRAP virtual int getReductionFactor() const = 0;
+    /** @copybrief getReductionFactor @see getReductionFactor */
+    CV_WRAP virtual void setReductionFactor(int factor) = 0;
+
+    /** @brief The reduction factor used by the last call of process() (1: full resolution); 0
+    before the first call, for TONEMAP_BASE_BILATERAL and for an image without a lit pixel. */
+    CV_WRAP virtual int getUsedReductionFactor() const = 0;
 
     /** @brief One of TonemapBaseFilter. */
     CV_WRAP virtual int getBaseFilter() const = 0;
