@@ -12,8 +12,9 @@ packages=(
     libopencv-dev libopencv-contrib-dev libgtest-dev libceres-dev libopenmesh-dev
     # the build inside OpenCV: cv2 for Debian's python3, and the image codecs the tests read
     python3 python3-dev python3-numpy zlib1g-dev libpng-dev libjpeg-dev libopenexr-dev
-    # the evaluation tools in ../shared/tools run on Debian's python3 with numpy and cv2
-    python3-opencv
+    # the evaluation tools in ../shared/tools (and scripts/eval_tonemap.py) run on Debian's
+    # python3 with numpy, cv2 and scipy
+    python3-opencv python3-scipy
 )
 
 if [ "$(id -u)" -eq 0 ]; then

@@ -119,6 +119,7 @@ TEST(Trilateral_Tonemap, parameters_survive_FileStorage)
     Ptr<TonemapTrilateral> a = createTonemapTrilateral(1.8f, 3.5f, 0.9f, 6.0f, 0.2f);
     a->setSigmaRange(0.3f);
     a->setBaseFilter(TONEMAP_BASE_BILATERAL);
+    a->setReductionFactor(2);
     FileStorage out("tonemap.yml", FileStorage::WRITE | FileStorage::MEMORY);
     out << "tonemap" << "{";
     a->write(out);
@@ -137,6 +138,7 @@ TEST(Trilateral_Tonemap, parameters_survive_FileStorage)
     EXPECT_EQ(c->getBeta(), 0.2f);
     EXPECT_EQ(c->getSigmaRange(), 0.3f);
     EXPECT_EQ(c->getBaseFilter(), (int)TONEMAP_BASE_BILATERAL);
+    EXPECT_EQ(c->getReductionFactor(), 2);
     const Mat hdr = illuminatedScene(Size(96, 64), 2.0);
     EXPECT_EQ(maxDiff(tonemap(hdr, a), tonemap(hdr, b)), 0.0);
 
@@ -284,6 +286,7 @@ TEST(Trilateral_Tonemap, bad_arguments_throw)
     EXPECT_THROW(t->setSigmaRange(0.f), cv::Exception);
     EXPECT_THROW(t->setSigmaRange(nan), cv::Exception);
     EXPECT_THROW(t->setBaseFilter(2), cv::Exception);
+    EXPECT_THROW(t->setReductionFactor(-1), cv::Exception);
     EXPECT_THROW(createTonemapTrilateral(-2.2f), cv::Exception);
     EXPECT_THROW(createTonemapTrilateral(2.2f, 4.f, 0.7f, 0.f, 2.f), cv::Exception);
     // A failed setter leaves the value as it was.
@@ -309,6 +312,8 @@ TEST(Trilateral_Tonemap, defaults_and_reporting)
     EXPECT_EQ(t->getBeta(), 0.15f);
     EXPECT_EQ(t->getSigmaRange(), 0.4f);
     EXPECT_EQ(t->getBaseFilter(), (int)TONEMAP_BASE_TRILATERAL);
+    EXPECT_EQ(t->getReductionFactor(), 0);
+    EXPECT_EQ(t->getUsedReductionFactor(), 0);
     EXPECT_EQ(t->getDefaultName(), "trilateral.TonemapTrilateral");
     Mat base;
     t->getBaseLayer(base);
@@ -319,6 +324,7 @@ TEST(Trilateral_Tonemap, defaults_and_reporting)
     Mat dst;
     t->process(hdr, dst);
     EXPECT_FLOAT_EQ(t->getUsedSigmaSpace(), 6.f);   // 2% of the larger side
+    EXPECT_EQ(t->getUsedReductionFactor(), 2);       // round(6 / 3)
     std::vector<String> names;
     std::vector<double> ms;
     t->getStageTimes(names, ms);
@@ -341,6 +347,7 @@ TEST(Trilateral_Tonemap, tiny_images_and_large_sigma)
         {
             Ptr<TonemapTrilateral> t = createTonemapTrilateral();
             t->setSigmaSpace(sigma);
+            t->setReductionFactor(sigma == 2.f ? 1000000 : 0);   // any factor: at most one sample
             Mat ldr, base;
             ASSERT_NO_THROW(t->process(img, ldr)) << img.size() << " sigma " << sigma;
             ASSERT_EQ(ldr.size(), img.size());
