@@ -60,11 +60,13 @@ and be compressed with the illumination. Here \f$\sigma_s\f$ is set in decades o
 the base, smaller variation (texture) to the detail. The gradient range and the region threshold,
 in log10 units per sample of the filtered (reduced) image, are
 \f$\sigma_{s\theta} = R = \max(\beta\,(\max G_{avg} - \min G_{avg}),\ 0.3\,\sigma_s/\sigma_c)\f$,
-with \f$\sigma_c\f$ in the same samples: Eq. 11, bounded below by the gradient change that
-texture of contrast \f$0.3\,\sigma_s\f$ makes across \f$\sigma_c\f$. The bound keeps the regions
-from splitting on residual texture; it is low enough that the bend at the end of a ramp (a change
-of slope of a fraction of \f$\sigma_s\f$ per sample) ends a region, so that the base keeps the
-corner instead of rounding it as a bilateral filter does.
+with \f$\sigma_c\f$ in the same samples (Eq. 11, bounded below by the gradient change that
+texture of contrast \f$0.3\,\sigma_s\f$ makes across \f$\sigma_c\f$), and further
+\f$\sigma_{s\theta} \ge 3g\f$, \f$R \ge g\f$ with \f$g\f$ the median norm of the samples'
+gradient, the typical gradient of the texture that the reduction leaves in them (as the noise floor
+of TRILATERAL_TUNING_NOISE_AWARE). The bounds keep the regions from splitting on texture; they are
+low enough that the bend at the end of a ramp ends a region, so that the base keeps the corner
+instead of rounding it as a bilateral filter does.
 
 **Reduced resolution.** The filter costs the area of its window per pixel, and a base needs a
 window of a few percent of the image. As @cite Durand2002 proposed, the base is computed on a
@@ -97,12 +99,13 @@ runs at full resolution.
 
 **Where this departs from §4.1.** The paper filters the log luminance at full resolution with
 the rules of §3.3. Here: the range scales are in decades as above; the filter runs on the reduced
-image and the upsampling above (its tilts, minority samples and range scale) is this module's;
-the gradient range has the lower bound above. Ramps, ridges and steps of the illumination come
-back without the bands of a bilateral base where they span at least a few reduced samples; a ramp
-only one to three samples wide (a few pixels to about 25 at 1 MP) still leaves bands of 2 to 5%
-of the compressed contrast beside it, smaller than before but larger than a full-resolution
-filter's (the module's README has the table and the test that prints it).
+image, and the reduction (tent, inliers, minorities) and the upsampling (its tilts, minority
+samples and range scale) are this module's; the gradient range has the lower bounds above. Ramps
+and ridges of the illumination at least about a dozen reduced samples wide, and steps, come back
+without the bands of a bilateral base (a quarter to a third of its bands, or none); a steep ramp
+only one to four reduced samples wide (6 to 24 pixels at 1 MP) still leaves bands of 1.3 to 3 times
+the bilateral base's beside it, where a full-resolution filter leaves none (the module's README
+has the table and the test that prints it).
 
 **Input.** CV_32FC3 linear BGR as for the other cv::Tonemap classes; CV_32FC1 (luminance only)
 and CV_32FC4 (BGRA, alpha ignored) are accepted too. The output is CV_32FC3 in [0, 1] (three
