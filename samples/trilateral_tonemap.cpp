@@ -20,7 +20,13 @@
 
 #include "sample_utils.hpp"
 
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#define TRILATERAL_HAVE_GETRUSAGE 1
+#endif
+
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -51,6 +57,7 @@ const char* keys =
     "{bench      |        | print the stage times of the trilateral tone mapper beside the methods in --baselines}"
     "{baselines  | bilateral,reinhard,drago,mantiuk | methods timed by --bench beside the trilateral one}"
     "{repeat     | 5      | timing runs for --bench (the median is printed)}"
+    "{size       |        | WxH: --bench resizes the image to this size first (for example 4096x4096)}"
     "{help h     |        | show this help}";
 
 struct Settings
@@ -233,6 +240,22 @@ void writeComparison(const std::string& path, const cv::Mat& hdr, const Settings
         throw std::runtime_error("cannot write " + path);
 }
 
+//! Peak resident memory of the process in KiB (0 where the platform does not report it).
+long peakRssKiB()
+{
+#ifdef TRILATERAL_HAVE_GETRUSAGE
+    rusage r;
+    getrusage(RUSAGE_SELF, &r);
+#ifdef __APPLE__
+    return r.ru_maxrss / 1024;   // bytes on macOS
+#else
+    return r.ru_maxrss;
+#endif
+#else
+    return 0;
+#endif
+}
+
 double medianMs(std::vector<double> t)
 {
     std::sort(t.begin(), t.end());
@@ -248,10 +271,17 @@ void bench(const cv::Mat& hdr, const Settings& s, int repeat, const std::vector<
     std::vector<std::vector<double>> stages;
     std::vector<cv::String> names;
     std::vector<double> total;
+    // The first call's growth of the peak resident memory is the extra memory process() needs
+    // (the output is allocated before, as a caller that reuses it would).
+    out.create(hdr.size(), CV_32FC3);
+    const long rss0 = peakRssKiB();
+    long extraKiB = -1;
     for (int i = 0; i < repeat; i++)
     {
         const int64 t0 = cv::getTickCount();
         tri->process(hdr, out);
+        if (i == 0)
+            extraKiB = peakRssKiB() - rss0;
         total.push_back((cv::getTickCount() - t0) * 1000.0 / cv::getTickFrequency());
         std::vector<double> ms;
         tri->getStageTimes(names, ms);
@@ -265,6 +295,9 @@ void bench(const cv::Mat& hdr, const Settings& s, int repeat, const std::vector<
     for (size_t k = 0; k < names.size(); k++)
         std::cout << "  " << names[k] << ": " << medianMs(stages[k]) << " ms\n";
     std::cout << "  trilateral total: " << tri_ms << " ms (" << tri_ms / 1000.0 / mp << " s/MP)\n";
+    if (rss0 > 0)
+        std::cout << "  peak extra memory of the first process(): " << extraKiB / 1024.0 << " MiB ("
+                  << extraKiB * 1024.0 / hdr.total() << " bytes/pixel)\n";
     const cv::Mat clean = cleanBgr(hdr);
     for (const std::string& m : baselines)
     {
@@ -314,6 +347,7 @@ int run(int argc, char** argv)
     const bool doBench = parser.has("bench");
     const int repeat = std::max(1, parser.get<int>("repeat"));
     const std::vector<std::string> baselines = split(parser.get<std::string>("baselines"), ',');
+    const std::string sizeArg = parser.get<std::string>("size");
     if (!parser.check())
     {
         parser.printErrors();
@@ -364,7 +398,19 @@ int run(int argc, char** argv)
     if (!compare.empty())
         writeComparison(compare, hdr, s, panels, width, crop);
     if (doBench)
+    {
+        if (!sizeArg.empty())
+        {
+            int w = 0, h = 0;
+            if (std::sscanf(sizeArg.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0)
+            {
+                std::cerr << "--size needs WxH\n";
+                return 2;
+            }
+            cv::resize(hdr, hdr, cv::Size(w, h), 0, 0, cv::INTER_LINEAR);
+        }
         bench(hdr, s, repeat, baselines);
+    }
     return 0;
 }
 
