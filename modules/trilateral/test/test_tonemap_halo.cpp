@@ -180,8 +180,8 @@ const double kContrasts[] = { 1.6094379, 4.0, 4.6051702 };   // ln 5, the defaul
 
 // The bar asked for is halo <= max(0.25 x bilateral, 0.005) on every ramp and ridge. It is met by
 // the ridges 96 px wide and nearly by the ramps of that width (0.30); not by the steep ramps one to
-// four reduced samples wide (6 and 24 px at a width of 1024: 1.3 to 3.1 times the bilateral base's
-// bands, down from up to 4.5 and 400 times before), nor by the gentlest (0.7 to 0.8). The bounds
+// four reduced samples wide (6 and 24 px at a width of 1024: 0.5 to 3.1 times the bilateral base's
+// bands, down from up to 7 and 400 times before), nor by the gentlest (0.7 to 0.8). The bounds
 // below are what the method holds, so that a change that brings the old bands back fails; the
 // README has the table this test prints.
 double allowedHalo(const std::string& name, double bilateral)

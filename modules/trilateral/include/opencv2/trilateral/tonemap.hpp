@@ -100,12 +100,12 @@ runs at full resolution.
 **Where this departs from §4.1.** The paper filters the log luminance at full resolution with
 the rules of §3.3. Here: the range scales are in decades as above; the filter runs on the reduced
 image, and the reduction (tent, inliers, minorities) and the upsampling (its tilts, minority
-samples and range scale) are this module's; the gradient range has the lower bounds above. Ramps
-and ridges of the illumination at least about a dozen reduced samples wide, and steps, come back
-without the bands of a bilateral base (a quarter to a third of its bands, or none); a steep ramp
-only one to four reduced samples wide (6 to 24 pixels at 1 MP) still leaves bands of 1.3 to 3 times
-the bilateral base's beside it, where a full-resolution filter leaves none (the module's README
-has the table and the test that prints it).
+samples and range scale) are this module's; the gradient range has the lower bounds above. On
+synthetic scenes (test_tonemap_halo.cpp prints the table) steps leave bands below 0.5% of the
+compressed contrast, ramps and ridges about a dozen reduced samples wide a quarter to a third of
+the bands of a bilateral base, a very gentle ramp (3 decades over 55 samples) 0.7 of them, and a
+steep ramp only one to four reduced samples wide (6 to 24 pixels at 1 MP) 0.5 to 3 times them,
+where a full-resolution filter leaves none.
 
 **Input.** CV_32FC3 linear BGR as for the other cv::Tonemap classes; CV_32FC1 (luminance only)
 and CV_32FC4 (BGRA, alpha ignored) are accepted too. The output is CV_32FC3 in [0, 1] (three
