@@ -487,8 +487,11 @@ PYBIND11_MODULE(_opencv_trilateral, m)
     defProperty(tonemapTri, "getBeta", &TT::getBeta, "setBeta", &TT::setBeta, "beta");
     defProperty(tonemapTri, "getSigmaRange", &TT::getSigmaRange, "setSigmaRange", &TT::setSigmaRange, "sigmaRange");
     defProperty(tonemapTri, "getBaseFilter", &TT::getBaseFilter, "setBaseFilter", &TT::setBaseFilter, "baseFilter");
+    defProperty(tonemapTri, "getReductionFactor", &TT::getReductionFactor, "setReductionFactor", &TT::setReductionFactor,
+                "reductionFactor");
     defOutput(tonemapTri, "getBaseLayer", &TT::getBaseLayer, "base");
     tonemapTri.def("getUsedSigmaSpace", &TT::getUsedSigmaSpace, "getUsedSigmaSpace() -> retval");
+    tonemapTri.def("getUsedReductionFactor", &TT::getUsedReductionFactor, "getUsedReductionFactor() -> retval");
     tonemapTri.def("getStageTimes", [](const TT& t) {
         std::vector<cv::String> names;
         std::vector<double> ms;
