@@ -6,7 +6,7 @@
 // Reads and writes OBJ, OFF and PLY (ascii and binary) through OpenMesh; the output has the
 // input's vertex order and faces, so that results can be compared vertex by vertex.
 //
-//   trilateral_mesh INPUT OUTPUT [--sigma=S] [--iterations=N] [--solver=auto|closed|ceres] [--bench]
+//   trilateral_mesh INPUT OUTPUT [--sigma=S] [--iterations=N] [--solver=auto|closed|least-squares] [--bench]
 //                   [--check=GROUNDTRUTH]
 
 #include "mesh_io.hpp"
@@ -30,8 +30,8 @@ const char* keys =
     "{@input     |        | input mesh: .obj, .off or .ply (ascii or binary)}"
     "{@output    |        | output mesh: .obj, .off or .ply; same vertex order and faces as the input}"
     "{sigma      | 0      | spatial sigma in model units; 0 derives it from the mean edge length}"
-    "{iterations | -1     | filter passes; -1 derives them (2 closed form, 8 Ceres)}"
-    "{solver     | auto   | vertex update: 'closed' (the paper's vertex filter), 'ceres' (least-squares fit) or 'auto' (ceres where built)}"
+    "{iterations | -1     | filter passes at most; -1 derives them}"
+    "{solver     | auto   | vertex update: 'closed' (the paper's vertex filter), 'least-squares' (fit to filtered face normals) or 'auto' (least-squares)}"
     "{ascii      |        | write .ply as ascii instead of binary}"
     "{bench      |        | print per-stage timings (the output may then be omitted)}"
     "{repeat     | 3      | timing runs for --bench (the median is printed)}"
@@ -39,8 +39,8 @@ const char* keys =
     "{check      |        | a noise-free mesh with the input's vertices and faces: print the errors of input and output against it}"
     "{help h     |        | show this help}";
 
-// Progress lines are printed for meshes at least this large.
-const int kLargeMesh = 100000;
+// Progress lines are printed once a run has taken this long.
+const double kQuietMs = 1000;
 
 bool supportedFormat(const std::string& path)
 {
@@ -54,9 +54,26 @@ bool supportedFormat(const std::string& path)
 
 double nowMs() { return cv::getTickCount() * 1000.0 / cv::getTickFrequency(); }
 
+//! Prints the filter's progress, from the first report after kQuietMs on: short runs stay quiet.
+class ProgressPrinter : public cv::trilateral::TrilateralMeshProgress
+{
+public:
+    ProgressPrinter() : start_(nowMs()) {}
+    void report(double done, const cv::String& stage) CV_OVERRIDE
+    {
+        const double ms = nowMs() - start_;
+        if (ms < kQuietMs)
+            return;
+        std::cout << "  [" << cvRound(100 * done) << " %, " << cvRound(ms) << " ms] " << stage << "\n" << std::flush;
+    }
+
+private:
+    double start_;
+};
+
 const char* solverName(int s)
 {
-    return s == tri::TRILATERAL_MESH_SOLVER_CERES ? "ceres" : s == tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM ? "closed" : "auto";
+    return s == tri::TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? "least-squares" : s == tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM ? "closed" : "auto";
 }
 
 void printStatistics(const tri::TrilateralMeshStatistics& s, size_t polygons)
@@ -178,24 +195,24 @@ void bench(const cv::Mat& V, const cv::Mat& F, double sigma, int iterations, int
     line("Eqs. 12-19 closed-form vertex step", sample::medianTimeMs([&] {
         tri::stages::trilateralMeshVertices(V, F, Nt, out, outN, p);
     }, repeat));
-    line("face-centred normal filter (Ceres pipeline)", sample::medianTimeMs([&] {
+    line("face-centred normal filter (least-squares pipeline)", sample::medianTimeMs([&] {
         tri::stages::trilateralMeshFaceNormals(V, F, FN, p);
     }, repeat));
     // Timings only: the face-centred normals stand in for the targets of the closed-form step.
     cv::Mat moved;
     line("fold-over relaxation step", sample::medianTimeMs([&] { tri::stages::relaxMeshFoldOvers(out, F, FN, moved); }, repeat));
     line("fold-over safeguard", sample::medianTimeMs([&] { tri::stages::guardMeshFoldOvers(V, F, FN, out, moved); }, repeat));
-    for (int s : {tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM, tri::TRILATERAL_MESH_SOLVER_CERES})
+    for (int s : {tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM, tri::TRILATERAL_MESH_SOLVER_LEAST_SQUARES})
     {
         cv::Ptr<tri::TrilateralMeshFilter> f = tri::createTrilateralMeshFilter(sigma, s, iterations);
         double ms = 0;
         try
         {
-            if (s == tri::TRILATERAL_MESH_SOLVER_CERES)
+            if (s == tri::TRILATERAL_MESH_SOLVER_LEAST_SQUARES)
             {
                 // One fit on its own, from the input.
                 tri::TrilateralMeshParams q = tri::stages::deriveMeshParams(V, F, sigma, 0.15, tri::TRILATERAL_TUNING_NOISE_AWARE, s);
-                line("Ceres least-squares fit", sample::medianTimeMs([&] { tri::stages::fitMeshToFaceNormals(V, F, FN, V, out, q); }, repeat));
+                line("least-squares fit (conjugate gradients)", sample::medianTimeMs([&] { tri::stages::fitMeshToFaceNormals(V, F, FN, V, out, q); }, repeat));
             }
             ms = sample::medianTimeMs([&] { f->filter(V, F, out); }, repeat);
         }
@@ -247,11 +264,11 @@ int run(int argc, char** argv)
         solver = tri::TRILATERAL_MESH_SOLVER_AUTO;
     else if (solverArg == "closed")
         solver = tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM;
-    else if (solverArg == "ceres")
-        solver = tri::TRILATERAL_MESH_SOLVER_CERES;
+    else if (solverArg == "least-squares" || solverArg == "ceres")   // the earlier name
+        solver = tri::TRILATERAL_MESH_SOLVER_LEAST_SQUARES;
     else
     {
-        std::cerr << "--solver must be 'auto', 'closed' or 'ceres'\n";
+        std::cerr << "--solver must be 'auto', 'closed' or 'least-squares'\n";
         return 2;
     }
 
@@ -260,18 +277,18 @@ int run(int argc, char** argv)
     double t0 = nowMs();
     mesh_io::Mesh m = mesh_io::read(input);
     const cv::Mat faces = mesh_io::triangulate(m.polygons);
-    const bool large = faces.rows >= kLargeMesh;
-    if (large)
-        std::cout << "[1/3] read " << input << " in " << (nowMs() - t0) << " ms\n" << std::flush;
+    const double readMs = nowMs() - t0;
+    if (readMs > kQuietMs)
+        std::cout << "read " << input << " in " << cvRound(readMs) << " ms\n" << std::flush;
 
     const cv::Mat vertices = m.vertices;
     cv::Ptr<tri::TrilateralMeshFilter> f = tri::createTrilateralMeshFilter(sigma, solver, iterations);
+    f->setProgressCallback(cv::makePtr<ProgressPrinter>());
     cv::Mat out, outNormals;
-    if (large)
-        std::cout << "[2/3] filtering " << faces.rows << " triangles...\n" << std::flush;
     t0 = nowMs();
     f->filter(vertices, faces, out, m.normals, outNormals);
     const double ms = nowMs() - t0;
+    f->setProgressCallback(cv::Ptr<tri::TrilateralMeshProgress>());
     const tri::TrilateralMeshParams p = f->getUsedParams();
     std::cout << input << ":\n";
     printStatistics(f->getStatistics(), m.polygons.size());
@@ -280,6 +297,7 @@ int run(int argc, char** argv)
               << "  first iteration: sigmaNormal " << p.sigmaNormal << ", R " << p.regionThreshold
               << ", sigmaNormalRange " << p.sigmaNormalRange << ", sigmaDistance " << p.sigmaDistance
               << " (normal spread " << p.normalSpread << ", noise " << p.normalNoise << " / " << p.distanceNoise << ")\n"
+              << "  passes run " << f->getStatistics().passes << ", solver iterations " << f->getStatistics().solverIterations << "\n"
               << "  filtered in " << ms << " ms; vertices moved along the surface to unfold faces "
               << f->getStatistics().relaxedVertices << ", moved back by the fold-over safeguard "
               << f->getStatistics().guardedVertices << "\n";
@@ -291,8 +309,8 @@ int run(int argc, char** argv)
         if (!m.normals.empty())
             m.normals = outNormals;
         mesh_io::write(output, m, parser.has("ascii"));
-        if (large)
-            std::cout << "[3/3] wrote " << output << " in " << (nowMs() - t0) << " ms\n";
+        if (nowMs() - t0 > kQuietMs)
+            std::cout << "wrote " << output << " in " << cvRound(nowMs() - t0) << " ms\n";
     }
     if (!truthPath.empty())
     {

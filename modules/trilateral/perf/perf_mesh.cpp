@@ -2,9 +2,10 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// The trilateral mesh filter's two pipelines on a noisy torus of 20k and 100k triangles (the size
-// of the speed bar). Quote the ratio of the two medians, or of a size to the other: both run in
-// this one process.
+// The trilateral mesh filter's two pipelines on a noisy torus of 20k, 100k (the size of the speed
+// bar) and 500k triangles, and on a mesh of two parts at scales a thousand times apart. Quote
+// ratios of medians measured in one process: a size to another, a pipeline to the other, the
+// two-part mesh to its smaller part.
 
 #include "perf_precomp.hpp"
 
@@ -55,10 +56,17 @@ TorusMesh makeTorus(int n, int m)
     return t;
 }
 
-//! The honest part of a sanity check without reference data: most of the noise is gone.
-void expectDenoised(const TorusMesh& t, const Mat& dst)
+//! The torus with about @p faces triangles: an n x m grid with n = 1.25 m.
+TorusMesh torusOf(int faces)
 {
-    const double before = cv::norm(t.noisy, t.clean, NORM_L2), after = cv::norm(dst, t.clean, NORM_L2);
+    const int m = cvRound(std::sqrt(faces / 2.5)), n = faces / (2 * m);
+    return makeTorus(n, m);
+}
+
+//! The honest part of a sanity check without reference data: most of the noise is gone.
+void expectDenoised(const Mat& clean, const Mat& noisy, const Mat& dst)
+{
+    const double before = cv::norm(noisy, clean, NORM_L2), after = cv::norm(dst, clean, NORM_L2);
     EXPECT_LT(after, 0.7 * before) << "L2 distance to the noise-free torus: input " << before << ", output " << after;
 }
 
@@ -66,23 +74,41 @@ typedef tuple<int, int> Faces_Solver;
 typedef TestBaseWithParam<Faces_Solver> TrilateralMesh;
 
 PERF_TEST_P(TrilateralMesh, trilateralMeshFilter,
-            Combine(Values(20000, 100000),
-                    Values((int)TRILATERAL_MESH_SOLVER_CLOSED_FORM, (int)TRILATERAL_MESH_SOLVER_CERES)))
+            Combine(Values(20000, 100000, 500000),
+                    Values((int)TRILATERAL_MESH_SOLVER_CLOSED_FORM, (int)TRILATERAL_MESH_SOLVER_LEAST_SQUARES)))
 {
     const int faces = get<0>(GetParam()), solver = get<1>(GetParam());
-    // n x m grid with n = 1.25 m and 2 n m = faces.
-    const int m = cvRound(std::sqrt(faces / 2.5)), n = faces / (2 * m);
-    const TorusMesh t = makeTorus(n, m);
-    if (solver == TRILATERAL_MESH_SOLVER_CERES &&
-        stages::deriveMeshParams(t.noisy, t.faces).solver != TRILATERAL_MESH_SOLVER_CERES)
-        throw SkipTestException("built without Ceres");
+    const TorusMesh t = torusOf(faces);
     Mat dst(t.noisy.size(), t.noisy.type());
 
-    declare.in(t.noisy, t.faces).out(dst).time(solver == TRILATERAL_MESH_SOLVER_CERES ? 60 : 20);
+    declare.in(t.noisy, t.faces).out(dst).time(faces > 100000 ? 120 : 30);
 
     TEST_CYCLE() trilateralMeshFilter(t.noisy, t.faces, dst, 0, solver);
 
-    expectDenoised(t, dst);
+    expectDenoised(t.clean, t.noisy, dst);
+    SANITY_CHECK_NOTHING();
+}
+
+// Two copies of the 20k torus, one a thousand times the other: each part is filtered at the
+// scale of its own edges, so this takes twice the time of one part (see the 20k case), not the
+// time of windows sized for the mean edge of both.
+typedef TestBaseWithParam<int> TrilateralMeshTwoScales;
+
+PERF_TEST_P(TrilateralMeshTwoScales, trilateralMeshFilter, Values((int)TRILATERAL_MESH_SOLVER_LEAST_SQUARES))
+{
+    const TorusMesh t = torusOf(20000);
+    Mat clean, noisy, faces;
+    vconcat(t.clean, t.clean * 1000.0, clean);
+    vconcat(t.noisy, t.noisy * 1000.0, noisy);
+    Mat shifted = t.faces + Scalar::all(t.clean.rows);
+    vconcat(t.faces, shifted, faces);
+    Mat dst(noisy.size(), noisy.type());
+
+    declare.in(noisy, faces).out(dst).time(60);
+
+    TEST_CYCLE() trilateralMeshFilter(noisy, faces, dst, 0, GetParam());
+
+    expectDenoised(clean.rowRange(0, t.clean.rows), noisy.rowRange(0, t.clean.rows), dst.rowRange(0, t.clean.rows));
     SANITY_CHECK_NOTHING();
 }
 

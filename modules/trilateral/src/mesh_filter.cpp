@@ -9,23 +9,21 @@
 #include "stages_impl.hpp"
 #include "mesh_stages.hpp"
 #include "mesh_solver.hpp"
+#include "algorithm_io.hpp"
 
 namespace cv {
 namespace trilateral {
 
 TrilateralMeshStatistics::TrilateralMeshStatistics()
     : vertices(0), faces(0), edges(0), boundaryEdges(0), nonManifoldEdges(0), repeatedIndexFaces(0),
-      duplicateFaces(0), zeroAreaFaces(0), isolatedVertices(0), relaxedVertices(0), guardedVertices(0)
+      duplicateFaces(0), zeroAreaFaces(0), isolatedVertices(0), relaxedVertices(0), guardedVertices(0), passes(0),
+      solverIterations(0)
 {
 }
 
 namespace mesh {
 
 namespace {
-
-const int kClosedFormIterations = 2, kCeresIterations = 8;
-const double kSigmaSpacePerEdge = 1.5, kWindowPerSigma = 2.0;
-const double kFitNormalWeight = 0.3, kFitTangentWeight = 1.0;
 
 bool finite(double v) { return cvIsNaN(v) == 0 && cvIsInf(v) == 0; }
 
@@ -38,11 +36,9 @@ void checkNonNegative(double v, const char* name, bool zeroDerives = true)
 int resolveSolver(int solver)
 {
     CV_Check(solver, solver == TRILATERAL_MESH_SOLVER_AUTO || solver == TRILATERAL_MESH_SOLVER_CLOSED_FORM ||
-                     solver == TRILATERAL_MESH_SOLVER_CERES,
-             "solver must be TRILATERAL_MESH_SOLVER_AUTO, _CLOSED_FORM or _CERES");
-    if (solver == TRILATERAL_MESH_SOLVER_AUTO)
-        return haveCeres() ? TRILATERAL_MESH_SOLVER_CERES : TRILATERAL_MESH_SOLVER_CLOSED_FORM;
-    return solver;
+                     solver == TRILATERAL_MESH_SOLVER_LEAST_SQUARES,
+             "solver must be TRILATERAL_MESH_SOLVER_AUTO, _CLOSED_FORM or _LEAST_SQUARES");
+    return solver == TRILATERAL_MESH_SOLVER_AUTO ? TRILATERAL_MESH_SOLVER_LEAST_SQUARES : solver;
 }
 
 void checkOverrides(const TrilateralMeshParams& o)
@@ -85,21 +81,23 @@ void loadNormals(InputArray normals, int n, const char* name, std::vector<Vec3d>
     }
 }
 
-//! Per-iteration parameters with everything fixed per mesh: sigma, window, spread, iterations.
-TrilateralMeshParams baseParams(const Input& in, const std::vector<Vec3d>& N, double sigmaSpace, int solver,
-                                int iterations, const TrilateralMeshParams& o)
+//! What one call of the filter is asked to do.
+struct Settings
 {
-    TrilateralMeshParams p;
-    p.solver = solver;
-    p.meanEdgeLength = meanEdgeLength(in.topo, in.geom, in.X);
-    p.sigmaSpace = sigmaSpace > 0 ? sigmaSpace : kSigmaSpacePerEdge * p.meanEdgeLength;
-    p.windowRadius = kWindowPerSigma * p.sigmaSpace;
-    p.iterations = iterations >= 0 ? iterations
-                 : solver == TRILATERAL_MESH_SOLVER_CERES ? kCeresIterations : kClosedFormIterations;
-    p.fitNormalWeight = o.fitNormalWeight > 0 ? o.fitNormalWeight : kFitNormalWeight;
-    p.fitTangentWeight = o.fitTangentWeight > 0 ? o.fitTangentWeight : kFitTangentWeight;
-    p.normalSpread = p.sigmaSpace > 0 ? normalSpread(in.topo, in.X, N, p.sigmaSpace) : 0.0;
-    return p;
+    double sigmaSpace = 0, beta = 0.15;
+    int tuning = TRILATERAL_TUNING_NOISE_AWARE, solver = TRILATERAL_MESH_SOLVER_AUTO, iterations = -1;
+    TrilateralMeshParams overrides;
+    Ptr<TrilateralMeshProgress> progress;
+};
+
+void checkSettings(const Settings& s)
+{
+    checkNonNegative(s.sigmaSpace, "sigmaSpace");
+    impl::checkBeta(s.beta);
+    impl::checkTuning(s.tuning);
+    CV_CheckGE(s.iterations, -1, "iterations must be >= 0 (-1: derive)");
+    checkOverrides(s.overrides);
+    resolveSolver(s.solver);
 }
 
 TrilateralMeshStatistics statisticsOf(const Input& in)
@@ -117,103 +115,271 @@ TrilateralMeshStatistics statisticsOf(const Input& in)
     return s;
 }
 
+//! The vertex normals of the first pass: the given ones where given (non-zero), else area-weighted.
+void initialNormals(const Input& in, InputArray normalsArr, std::vector<Vec3d>& N, std::vector<Vec3d>& given)
+{
+    areaWeightedVertexNormals(in.topo, in.geom, in.geom.normal, N);
+    given.clear();
+    if (normalsArr.empty())
+        return;
+    loadNormals(normalsArr, in.topo.numVertices, "normals", given);
+    for (int v = 0; v < in.topo.numVertices; v++)
+        if (given[v] != Vec3d())
+            N[v] = given[v];
+}
+
+//! The domain sigma at every vertex and face: @p sigma everywhere, or (derived) @p sigma at the
+//! mean edge length and proportional to the mean length of the edges at the vertex elsewhere (for
+//! a face: the mean over its vertices).
+void localScales(const Topology& t, const std::vector<double>& edge, double sigma, double meanEdge, bool derived,
+                 LocalScale& atVertex, LocalScale& atFace)
+{
+    const int nv = t.numVertices, nf = (int)t.faces.size();
+    atVertex.sigma.assign(nv, sigma);
+    atFace.sigma.assign(nf, sigma);
+    if (!derived || !(meanEdge > 0))
+        return;
+    for (int v = 0; v < nv; v++)
+        atVertex.sigma[v] = sigma * edge[v] / meanEdge;
+    for (int f = 0; f < nf; f++)
+    {
+        const Vec3i& v = t.faces[f];
+        atFace.sigma[f] = (atVertex.sigma[v[0]] + atVertex.sigma[v[1]] + atVertex.sigma[v[2]]) * (1.0 / 3.0);
+    }
+}
+
+//! The window radius and the distance range of @p p, as multiples of the local sigma.
+void scaleRanges(const TrilateralMeshParams& p, LocalScale& atVertex, LocalScale& atFace)
+{
+    atVertex.windowPerSigma = atFace.windowPerSigma = p.sigmaSpace > 0 ? p.windowRadius / p.sigmaSpace : 0.0;
+    atVertex.lengthPerSigma = atFace.lengthPerSigma = p.sigmaSpace > 0 ? p.sigmaDistance / p.sigmaSpace : 0.0;
+}
+
+/** Step 1: the parameters, from the mean and local edge lengths, the spread of the normals and
+the noise of the input, and the local scales that go with them. */
+TrilateralMeshParams deriveForMesh(const Input& in, const std::vector<Vec3d>& N, const Settings& s, int solver,
+                                   std::vector<double>& edge, LocalScale& atVertex, LocalScale& atFace)
+{
+    const Topology& t = in.topo;
+    vertexEdgeLengths(t, in.X, edge);
+    MeshMeasures m;
+    m.meanEdge = meanEdgeLength(t, in.geom, in.X);
+    const double sigma = s.sigmaSpace > 0 ? s.sigmaSpace : kSigmaSpacePerEdge * m.meanEdge;
+    localScales(t, edge, sigma, m.meanEdge, s.sigmaSpace == 0, atVertex, atFace);
+    m.spread = sigma > 0 ? normalSpread(t, in.X, N, atVertex) : 0.0;
+    m.noise = positionNoise(t, in.X, N, edge);
+    m.tangentNoise = tangentNoise(t, in.X, N, edge);
+    const TrilateralMeshParams p = deriveParams(m, s.sigmaSpace, s.beta, s.tuning, solver, s.iterations, s.overrides);
+    scaleRanges(p, atVertex, atFace);
+    return p;
+}
+
+//! Reports the progress of a call, counted in passes.
+class Progress
+{
+public:
+    Progress(const Ptr<TrilateralMeshProgress>& p, int passes) : p_(p), passes_(std::max(passes, 1)) {}
+
+    void step(int pass, double partOfPass, const char* stage)
+    {
+        if (p_)
+            p_->report(std::min(1.0, (pass + partOfPass) / passes_), stage);
+    }
+    void done(const char* stage)
+    {
+        if (p_)
+            p_->report(1.0, stage);
+    }
+
+private:
+    Ptr<TrilateralMeshProgress> p_;
+    int passes_;
+};
+
 struct Outcome
 {
     TrilateralMeshParams used;
     TrilateralMeshStatistics stats;
     std::vector<int> regionSize;
-    std::vector<Vec3d> faceNormals;     //!< the targets of the last iteration
+    std::vector<Vec3d> faceNormals;     //!< the targets of the last pass
 };
 
-Outcome run(InputArray vertices, InputArray faces, OutputArray dst, InputArray normalsArr, OutputArray dstNormals,
-            double sigmaSpace, double beta, int tuning, int solver, int iterations, const TrilateralMeshParams& o)
+//! The state the passes carry: positions, their face geometry and vertex normals, the output
+//! normals and the targets (filtered face normals) of the last pass.
+struct PassState
 {
-    checkNonNegative(sigmaSpace, "sigmaSpace");
-    impl::checkBeta(beta);
-    impl::checkTuning(tuning);
-    CV_CheckGE(iterations, -1, "iterations must be >= 0 (-1: derive)");
-    checkOverrides(o);
-    solver = resolveSolver(solver);
-    if (solver == TRILATERAL_MESH_SOLVER_CERES)
-        requireCeres();
+    std::vector<Vec3d> X, N, Nout, target;
+    FaceGeometry g;
+};
 
+//! The closed form (Eqs. 4-5, 12-19) from the state's positions and normals: new positions in
+//! Xnext, the output vertex normals and their face means as targets.
+void closedFormPass(const Topology& t, const TrilateralMeshParams& p, const LocalScale& atVertex, PassState& st,
+                    std::vector<Vec3d>& Xnext, std::vector<int>& regionSize, Progress& progress, int pass)
+{
+    std::vector<Vec3d> Ntheta;
+    smoothVertexNormals(t, st.X, st.N, atVertex, p.sigmaNormal, Ntheta);
+    filterVertices(t, st.X, st.g, Ntheta, p, atVertex, st.Nout, Xnext, &regionSize);
+    faceMeanNormals(t, st.Nout, st.target);
+    progress.step(pass, 0.8, "closed-form vertex filter");
+}
+
+//! The face-centred normal filter, then the least-squares fit anchored to the input positions,
+//! warm-started from the state's positions. Returns the solver's iterations.
+int leastSquaresPass(const Input& in, const TrilateralMeshParams& p, const LocalScale& atFace,
+                     const FitSettings& fit, PassState& st, std::vector<Vec3d>& Xnext,
+                     std::vector<int>& regionSize, Progress& progress, int pass)
+{
+    const Topology& t = in.topo;
+    filterFaceNormals(t, st.g, p, atFace, st.target, &regionSize);
+    progress.step(pass, 0.5, "face normal filter");
+    std::vector<Vec3d> anchorNormals;
+    areaWeightedVertexNormals(t, st.g, st.target, anchorNormals);
+    Xnext = st.X;
+    const int n = fitVerticesToNormals(t, st.g.valid, st.target, in.X, anchorNormals, fit, Xnext);
+    progress.step(pass, 0.8, "least-squares fit");
+    return n;
+}
+
+//! The largest move from X to Y, in units of the local scale; 0 for a vertex of no edge.
+double largestMove(const std::vector<Vec3d>& X, const std::vector<Vec3d>& Y, const std::vector<double>& edge)
+{
+    double m = 0;
+    for (size_t v = 0; v < X.size(); v++)
+        if (edge[v] > 0)
+            m = std::max(m, std::sqrt(dist2(X[v], Y[v])) / edge[v]);
+    return m;
+}
+
+void releaseOutputs(OutputArray dst, OutputArray dstNormals)
+{
+    dst.release();
+    if (dstNormals.needed())
+        dstNormals.release();
+}
+
+/** Step 2: the passes, from the state's positions; each recomputes the normals from the positions
+of the previous one, then relaxes the faces it turned over. */
+//! The ranges of pass @p pass > 0: those of the first pass @p p0, narrowed as the noise left
+//! (estimated on the positions of the previous pass) decreases, down to the paper's value (or the
+//! first pass's, when that is lower); overridden ranges stay.
+TrilateralMeshParams narrowedRanges(const TrilateralMeshParams& p0, const Settings& s, double noiseLeft)
+{
+    TrilateralMeshParams q = p0;
+    setRanges(q, s.beta, s.tuning, noiseLeft, s.overrides);
+    const double lowest = std::min(s.beta * p0.normalSpread, p0.sigmaNormal);
+    const double f = p0.sigmaNormal > 0 ? std::min(1.0, std::max(q.sigmaNormal, lowest) / p0.sigmaNormal) : 1.0;
+    TrilateralMeshParams p = p0;
+    const TrilateralMeshParams& o = s.overrides;
+    if (o.sigmaNormal == 0)
+        p.sigmaNormal *= f;
+    if (o.regionThreshold == 0)
+        p.regionThreshold *= f;
+    if (o.sigmaNormalRange == 0)
+        p.sigmaNormalRange *= f;
+    if (o.sigmaDistance == 0)
+        p.sigmaDistance *= f;
+    return p;
+}
+
+/** Step 2: the passes, from the state's positions; each recomputes the normals from the positions
+of the previous one, then relaxes the faces it turned over. The least-squares passes are
+anchored to the input and narrow their ranges as the noise goes (noise-aware tuning). */
+void runPasses(const Input& in, const TrilateralMeshParams& p0, const Settings& s, int solver, const std::vector<double>& edge,
+               LocalScale& atVertex, LocalScale& atFace, Progress& progress, PassState& st, Outcome& out)
+{
+    const Topology& t = in.topo;
+    const bool leastSquares = solver == TRILATERAL_MESH_SOLVER_LEAST_SQUARES;
+    const bool noiseAware = s.tuning == TRILATERAL_TUNING_NOISE_AWARE;
+    FitSettings fit;
+    fit.normalWeight = p0.fitNormalWeight;
+    fit.tangentWeight = p0.fitTangentWeight;
+    fit.scale = edge;
+    fit.tolerance = kFitTolerance;
+    fit.membraneWeight = leastSquares && noiseAware ? kMembraneWeight : 0.0;
+    TrilateralMeshParams p = p0;
+    std::vector<Vec3d> Xnext;
+    for (int pass = 0; p.sigmaSpace > 0 && pass < p.iterations; pass++)
+    {
+        if (pass > 0 && leastSquares && noiseAware)
+        {
+            p = narrowedRanges(p0, s, positionNoise(t, st.X, st.N, edge));
+            scaleRanges(p, atVertex, atFace);
+        }
+        if (solver == TRILATERAL_MESH_SOLVER_CLOSED_FORM)
+            closedFormPass(t, p, atVertex, st, Xnext, out.regionSize, progress, pass);
+        else
+            out.stats.solverIterations += leastSquaresPass(in, p, atFace, fit, st, Xnext, out.regionSize, progress, pass);
+        // Neither update can unfold a face lying in its target plane the wrong way round (the
+        // closed form moves vertices along normals; the fit's energy does not see orientation).
+        out.stats.relaxedVertices += relaxFoldedFaces(t, st.target, Xnext);
+        const double moved = largestMove(st.X, Xnext, edge);
+        st.X.swap(Xnext);
+        computeFaceGeometry(t, st.X, st.g);
+        if (leastSquares)
+            areaWeightedVertexNormals(t, st.g, st.target, st.Nout);
+        areaWeightedVertexNormals(t, st.g, st.g.normal, st.N);
+        out.stats.passes++;
+        progress.step(pass, 1.0, "fold-over relaxation");
+        // The least-squares passes approach a fixed point (the fit is anchored to the input):
+        // stop when a pass hardly moves anything.
+        if (leastSquares && moved < kConvergence)
+            break;
+    }
+}
+
+/** Step 3: the fold-over safeguard on the whole displacement, then the output normals (isolated
+vertices keep their given normal). */
+void finish(const Input& in, int solver, const std::vector<Vec3d>& given, PassState& st, Outcome& out)
+{
+    const Topology& t = in.topo;
+    if (!st.target.empty())
+    {
+        // No face may end turned over both from the input and from its filtered normal.
+        out.stats.guardedVertices = guardFoldOvers(t, in.X, st.target, st.X);
+        if (out.stats.guardedVertices > 0 && solver == TRILATERAL_MESH_SOLVER_LEAST_SQUARES)
+        {
+            computeFaceGeometry(t, st.X, st.g);
+            areaWeightedVertexNormals(t, st.g, st.target, st.Nout);
+        }
+    }
+    for (int v = 0; v < t.numVertices; v++)
+        if (t.vertexFaces.count(v) == 0)
+            st.Nout[v] = given.empty() ? Vec3d() : given[v];
+    out.faceNormals = st.target;
+}
+
+Outcome run(InputArray vertices, InputArray faces, OutputArray dst, InputArray normalsArr, OutputArray dstNormals,
+            const Settings& s)
+{
+    checkSettings(s);
+    const int solver = resolveSolver(s.solver);
     Input in;
     loadMesh(vertices, faces, in);
     Outcome out;
     out.stats = statisticsOf(in);
-    const int nv = (int)in.X.size();
-    if (nv == 0)
+    if (in.X.empty())
     {
-        dst.release();
-        if (dstNormals.needed())
-            dstNormals.release();
+        releaseOutputs(dst, dstNormals);
         return out;
     }
-
-    const Topology& t = in.topo;
-    std::vector<Vec3d> X = in.X, N;
-    FaceGeometry g = in.geom;
-    areaWeightedVertexNormals(t, g, g.normal, N);
+    PassState st;
+    st.X = in.X;
+    st.g = in.geom;
     std::vector<Vec3d> given;
-    if (!normalsArr.empty())
-    {
-        loadNormals(normalsArr, nv, "normals", given);
-        for (int v = 0; v < nv; v++)
-            if (given[v] != Vec3d())
-                N[v] = given[v];
-    }
-    const TrilateralMeshParams base = baseParams(in, N, sigmaSpace, solver, iterations, o);
-    out.used = deriveIterationParams(base, beta, tuning, normalNoise(t, g), distanceNoise(t, X, N), o);
-
-    std::vector<Vec3d> Nout = N, Xnext, Ntheta, target;
-    const bool active = base.sigmaSpace > 0;
-    for (int it = 0; active && it < base.iterations; it++)
-    {
-        const TrilateralMeshParams p = it == 0 ? out.used
-                                     : deriveIterationParams(base, beta, tuning, normalNoise(t, g), distanceNoise(t, X, N), o);
-        // The vertex update, and the filtered face normals it aims at.
-        if (solver == TRILATERAL_MESH_SOLVER_CLOSED_FORM)
-        {
-            smoothVertexNormals(t, X, N, p.sigmaSpace, p.sigmaNormal, p.windowRadius, Ntheta);
-            filterVertices(t, X, g, Ntheta, p, Nout, Xnext, &out.regionSize);
-            faceMeanNormals(t, Nout, target);
-        }
-        else
-        {
-            filterFaceNormals(t, g, p, target, &out.regionSize);
-            std::vector<Vec3d> anchorNormals;
-            areaWeightedVertexNormals(t, g, target, anchorNormals);
-            const FitSettings fs{p.fitNormalWeight, p.fitTangentWeight, p.meanEdgeLength};
-            Xnext = X;
-            fitVerticesToNormals(t, g.valid, target, in.X, anchorNormals, fs, Xnext);
-        }
-        // Neither update can unfold a face lying in its target plane the wrong way round (the
-        // closed form moves vertices along normals; the fit's energy does not see orientation).
-        out.stats.relaxedVertices += relaxFoldedFaces(t, target, Xnext);
-        X.swap(Xnext);
-        computeFaceGeometry(t, X, g);
-        if (solver == TRILATERAL_MESH_SOLVER_CERES)
-            areaWeightedVertexNormals(t, g, target, Nout);
-        areaWeightedVertexNormals(t, g, g.normal, N);
-    }
-    if (!target.empty())
-    {
-        // No face may end turned over both from the input and from its filtered normal.
-        out.stats.guardedVertices = guardFoldOvers(t, in.X, target, X);
-        if (out.stats.guardedVertices > 0 && solver == TRILATERAL_MESH_SOLVER_CERES)
-        {
-            computeFaceGeometry(t, X, g);
-            areaWeightedVertexNormals(t, g, target, Nout);
-        }
-    }
-    out.faceNormals = target;
-    // Isolated vertices (of no active face) keep their given normal.
-    for (int v = 0; v < nv; v++)
-        if (t.vertexFaces.count(v) == 0)
-            Nout[v] = given.empty() ? Vec3d() : given[v];
-    writePoints(X, in.like, dst);
+    initialNormals(in, normalsArr, st.N, given);
+    st.Nout = st.N;
+    std::vector<double> edge;
+    LocalScale atVertex, atFace;
+    out.used = deriveForMesh(in, st.N, s, solver, edge, atVertex, atFace);
+    Progress progress(s.progress, out.used.iterations);
+    progress.step(0, 0.0, "parameters");
+    runPasses(in, out.used, s, solver, edge, atVertex, atFace, progress, st, out);
+    finish(in, solver, given, st, out);
+    progress.done("fold-over safeguard");
+    writePoints(st.X, in.like, dst);
     if (dstNormals.needed())
-        writePoints(Nout, in.like, dstNormals);
+        writePoints(st.Nout, in.like, dstNormals);
     return out;
 }
 
@@ -254,7 +420,7 @@ public:
 
     void filter(InputArray vertices, InputArray faces, OutputArray dst, InputArray normals, OutputArray dstNormals) CV_OVERRIDE
     {
-        Outcome o = run(vertices, faces, dst, normals, dstNormals, sigmaSpace_, beta_, tuning_, solver_, iterations_, overrides_);
+        Outcome o = run(vertices, faces, dst, normals, dstNormals, s_);
         used_ = o.used;
         stats_ = o.stats;
         regions_ = std::move(o.regionSize);
@@ -262,80 +428,78 @@ public:
         depth_ = vertices.depth();
     }
 
-    double getSigmaSpace() const CV_OVERRIDE { return sigmaSpace_; }
-    void setSigmaSpace(double v) CV_OVERRIDE { checkNonNegative(v, "sigmaSpace"); sigmaSpace_ = v; }
-    double getBeta() const CV_OVERRIDE { return beta_; }
-    void setBeta(double v) CV_OVERRIDE { impl::checkBeta(v); beta_ = v; }
-    int getTuning() const CV_OVERRIDE { return tuning_; }
-    void setTuning(int v) CV_OVERRIDE { impl::checkTuning(v); tuning_ = v; }
-    int getIterations() const CV_OVERRIDE { return iterations_; }
+    double getSigmaSpace() const CV_OVERRIDE { return s_.sigmaSpace; }
+    void setSigmaSpace(double v) CV_OVERRIDE { checkNonNegative(v, "sigmaSpace"); s_.sigmaSpace = v; }
+    double getBeta() const CV_OVERRIDE { return s_.beta; }
+    void setBeta(double v) CV_OVERRIDE { impl::checkBeta(v); s_.beta = v; }
+    int getTuning() const CV_OVERRIDE { return s_.tuning; }
+    void setTuning(int v) CV_OVERRIDE { impl::checkTuning(v); s_.tuning = v; }
+    int getIterations() const CV_OVERRIDE { return s_.iterations; }
     void setIterations(int v) CV_OVERRIDE
     {
         CV_CheckGE(v, -1, "iterations must be >= 0 (-1: derive)");
-        iterations_ = v;
+        s_.iterations = v;
     }
-    int getSolver() const CV_OVERRIDE { return solver_; }
-    void setSolver(int v) CV_OVERRIDE { resolveSolver(v); solver_ = v; }
+    int getSolver() const CV_OVERRIDE { return s_.solver; }
+    void setSolver(int v) CV_OVERRIDE { resolveSolver(v); s_.solver = v; }
 
-    double getSigmaNormal() const CV_OVERRIDE { return overrides_.sigmaNormal; }
-    void setSigmaNormal(double v) CV_OVERRIDE { checkNonNegative(v, "sigmaNormal"); overrides_.sigmaNormal = v; }
-    double getRegionThreshold() const CV_OVERRIDE { return overrides_.regionThreshold; }
-    void setRegionThreshold(double v) CV_OVERRIDE { checkNonNegative(v, "regionThreshold"); overrides_.regionThreshold = v; }
-    double getSigmaNormalRange() const CV_OVERRIDE { return overrides_.sigmaNormalRange; }
-    void setSigmaNormalRange(double v) CV_OVERRIDE { checkNonNegative(v, "sigmaNormalRange"); overrides_.sigmaNormalRange = v; }
-    double getSigmaDistance() const CV_OVERRIDE { return overrides_.sigmaDistance; }
-    void setSigmaDistance(double v) CV_OVERRIDE { checkNonNegative(v, "sigmaDistance"); overrides_.sigmaDistance = v; }
-    double getFitNormalWeight() const CV_OVERRIDE { return overrides_.fitNormalWeight; }
-    void setFitNormalWeight(double v) CV_OVERRIDE { checkNonNegative(v, "fitNormalWeight"); overrides_.fitNormalWeight = v; }
-    double getFitTangentWeight() const CV_OVERRIDE { return overrides_.fitTangentWeight; }
-    void setFitTangentWeight(double v) CV_OVERRIDE { checkNonNegative(v, "fitTangentWeight"); overrides_.fitTangentWeight = v; }
+    double getSigmaNormal() const CV_OVERRIDE { return s_.overrides.sigmaNormal; }
+    void setSigmaNormal(double v) CV_OVERRIDE { checkNonNegative(v, "sigmaNormal"); s_.overrides.sigmaNormal = v; }
+    double getRegionThreshold() const CV_OVERRIDE { return s_.overrides.regionThreshold; }
+    void setRegionThreshold(double v) CV_OVERRIDE { checkNonNegative(v, "regionThreshold"); s_.overrides.regionThreshold = v; }
+    double getSigmaNormalRange() const CV_OVERRIDE { return s_.overrides.sigmaNormalRange; }
+    void setSigmaNormalRange(double v) CV_OVERRIDE { checkNonNegative(v, "sigmaNormalRange"); s_.overrides.sigmaNormalRange = v; }
+    double getSigmaDistance() const CV_OVERRIDE { return s_.overrides.sigmaDistance; }
+    void setSigmaDistance(double v) CV_OVERRIDE { checkNonNegative(v, "sigmaDistance"); s_.overrides.sigmaDistance = v; }
+    double getFitNormalWeight() const CV_OVERRIDE { return s_.overrides.fitNormalWeight; }
+    void setFitNormalWeight(double v) CV_OVERRIDE { checkNonNegative(v, "fitNormalWeight"); s_.overrides.fitNormalWeight = v; }
+    double getFitTangentWeight() const CV_OVERRIDE { return s_.overrides.fitTangentWeight; }
+    void setFitTangentWeight(double v) CV_OVERRIDE { checkNonNegative(v, "fitTangentWeight"); s_.overrides.fitTangentWeight = v; }
 
     TrilateralMeshParams getUsedParams() const CV_OVERRIDE { return used_; }
     TrilateralMeshStatistics getStatistics() const CV_OVERRIDE { return stats_; }
     void getRegionSize(OutputArray r) const CV_OVERRIDE { regionsToMat(regions_, r); }
     void getFilteredFaceNormals(OutputArray n) const CV_OVERRIDE { faceRowsToMat(faceNormals_, depth_, n); }
+    void setProgressCallback(const Ptr<TrilateralMeshProgress>& p) CV_OVERRIDE { s_.progress = p; }
+    Ptr<TrilateralMeshProgress> getProgressCallback() const CV_OVERRIDE { return s_.progress; }
 
     void write(FileStorage& fs) const CV_OVERRIDE
     {
         writeFormat(fs);
         fs << "name" << getDefaultName()
-           << "sigmaSpace" << sigmaSpace_
-           << "beta" << beta_
-           << "tuning" << tuning_
-           << "iterations" << iterations_
-           << "solver" << solver_
-           << "sigmaNormal" << overrides_.sigmaNormal
-           << "regionThreshold" << overrides_.regionThreshold
-           << "sigmaNormalRange" << overrides_.sigmaNormalRange
-           << "sigmaDistance" << overrides_.sigmaDistance
-           << "fitNormalWeight" << overrides_.fitNormalWeight
-           << "fitTangentWeight" << overrides_.fitTangentWeight;
+           << "sigmaSpace" << s_.sigmaSpace
+           << "beta" << s_.beta
+           << "tuning" << s_.tuning
+           << "iterations" << s_.iterations
+           << "solver" << s_.solver
+           << "sigmaNormal" << s_.overrides.sigmaNormal
+           << "regionThreshold" << s_.overrides.regionThreshold
+           << "sigmaNormalRange" << s_.overrides.sigmaNormalRange
+           << "sigmaDistance" << s_.overrides.sigmaDistance
+           << "fitNormalWeight" << s_.overrides.fitNormalWeight
+           << "fitTangentWeight" << s_.overrides.fitTangentWeight;
     }
 
     void read(const FileNode& fn) CV_OVERRIDE
     {
-        const FileNode name = fn["name"];
-        CV_Assert(name.isString() && (String)name == getDefaultName());
-        // Through the setters, so that a bad file is reported like a bad argument.
-        setSigmaSpace((double)fn["sigmaSpace"]);
-        setBeta((double)fn["beta"]);
-        setTuning((int)fn["tuning"]);
-        setIterations((int)fn["iterations"]);
-        setSolver((int)fn["solver"]);
-        setSigmaNormal((double)fn["sigmaNormal"]);
-        setRegionThreshold((double)fn["regionThreshold"]);
-        setSigmaNormalRange((double)fn["sigmaNormalRange"]);
-        setSigmaDistance((double)fn["sigmaDistance"]);
-        setFitNormalWeight((double)fn["fitNormalWeight"]);
-        setFitTangentWeight((double)fn["fitTangentWeight"]);
+        impl::checkAlgorithmName(fn, getDefaultName());
+        impl::readParam(fn, "sigmaSpace", this, &TrilateralMeshFilter::setSigmaSpace);
+        impl::readParam(fn, "beta", this, &TrilateralMeshFilter::setBeta);
+        impl::readParam(fn, "tuning", this, &TrilateralMeshFilter::setTuning);
+        impl::readParam(fn, "iterations", this, &TrilateralMeshFilter::setIterations);
+        impl::readParam(fn, "solver", this, &TrilateralMeshFilter::setSolver);
+        impl::readParam(fn, "sigmaNormal", this, &TrilateralMeshFilter::setSigmaNormal);
+        impl::readParam(fn, "regionThreshold", this, &TrilateralMeshFilter::setRegionThreshold);
+        impl::readParam(fn, "sigmaNormalRange", this, &TrilateralMeshFilter::setSigmaNormalRange);
+        impl::readParam(fn, "sigmaDistance", this, &TrilateralMeshFilter::setSigmaDistance);
+        impl::readParam(fn, "fitNormalWeight", this, &TrilateralMeshFilter::setFitNormalWeight);
+        impl::readParam(fn, "fitTangentWeight", this, &TrilateralMeshFilter::setFitTangentWeight);
     }
 
     String getDefaultName() const CV_OVERRIDE { return "trilateral.TrilateralMeshFilter"; }
 
 private:
-    double sigmaSpace_ = 0, beta_ = 0.15;
-    int tuning_ = TRILATERAL_TUNING_NOISE_AWARE, iterations_ = -1, solver_ = TRILATERAL_MESH_SOLVER_AUTO;
-    TrilateralMeshParams overrides_;
+    Settings s_;
     TrilateralMeshParams used_;
     TrilateralMeshStatistics stats_;
     std::vector<int> regions_;
@@ -353,14 +517,25 @@ void checkStageParams(const TrilateralMeshParams& p)
     checkNonNegative(p.sigmaDistance, "params.sigmaDistance", false);
 }
 
+//! The same sigma, window and distance range at every one of n centres.
+LocalScale uniformScale(int n, const TrilateralMeshParams& p)
+{
+    LocalScale s;
+    s.sigma.assign(n, p.sigmaSpace);
+    scaleRanges(p, s, s);
+    return s;
+}
+
 } // namespace
 } // namespace mesh
 
 void trilateralMeshFilter(InputArray vertices, InputArray faces, OutputArray dst, double sigmaSpace, int solver,
                           InputArray normals, OutputArray dstNormals)
 {
-    mesh::run(vertices, faces, dst, normals, dstNormals, sigmaSpace, 0.15, TRILATERAL_TUNING_NOISE_AWARE, solver, -1,
-              TrilateralMeshParams());
+    mesh::Settings s;
+    s.sigmaSpace = sigmaSpace;
+    s.solver = solver;
+    mesh::run(vertices, faces, dst, normals, dstNormals, s);
 }
 
 Ptr<TrilateralMeshFilter> createTrilateralMeshFilter(double sigmaSpace, int solver, int iterations)
@@ -401,7 +576,10 @@ void smoothMeshNormals(InputArray vertices, InputArray faces, InputArray normals
         smoothed.release();
         return;
     }
-    smoothVertexNormals(in.topo, in.X, N, sigmaSpace, sigmaNormal, windowRadius, out);
+    LocalScale scale;
+    scale.sigma.assign(in.X.size(), sigmaSpace);
+    scale.windowPerSigma = windowRadius / sigmaSpace;
+    smoothVertexNormals(in.topo, in.X, N, scale, sigmaNormal, out);
     writePoints(out, in.like, smoothed);
 }
 
@@ -421,7 +599,7 @@ void trilateralMeshVertices(InputArray vertices, InputArray faces, InputArray sm
         return;
     }
     std::vector<int> regions;
-    filterVertices(in.topo, in.X, in.geom, Nt, params, Nout, Xout, &regions);
+    filterVertices(in.topo, in.X, in.geom, Nt, params, uniformScale((int)in.X.size(), params), Nout, Xout, &regions);
     writePoints(Xout, in.like, dst);
     if (dstNormals.needed())
         writePoints(Nout, in.like, dstNormals);
@@ -436,7 +614,7 @@ void trilateralMeshFaceNormals(InputArray vertices, InputArray faces, OutputArra
     loadMesh(vertices, faces, in);
     std::vector<Vec3d> out;
     std::vector<int> regions;
-    filterFaceNormals(in.topo, in.geom, params, out, &regions);
+    filterFaceNormals(in.topo, in.geom, params, uniformScale((int)in.topo.faces.size(), params), out, &regions);
     if (out.empty())
     {
         faceNormals.release();
@@ -472,15 +650,15 @@ void fitMeshToFaceNormals(InputArray vertices, InputArray faces, InputArray face
     FaceGeometry g = in.geom;
     g.valid = valid;
     areaWeightedVertexNormals(in.topo, g, F, An);
-    FaceGeometry ga;
-    computeFaceGeometry(in.topo, A, ga);
-    const double edge = params.meanEdgeLength > 0 ? params.meanEdgeLength : meanEdgeLength(in.topo, ga, A);
+    FitSettings fs;
+    fs.normalWeight = params.fitNormalWeight;
+    fs.tangentWeight = params.fitTangentWeight;
+    if (params.meanEdgeLength > 0)
+        fs.scale.assign(in.X.size(), params.meanEdgeLength);
+    else
+        vertexEdgeLengths(in.topo, A, fs.scale);
     std::vector<Vec3d> X = in.X;
-    if (edge > 0)
-    {
-        const FitSettings fs{params.fitNormalWeight, params.fitTangentWeight, edge};
-        fitVerticesToNormals(in.topo, valid, F, A, An, fs, X);
-    }
+    fitVerticesToNormals(in.topo, valid, F, A, An, fs, X);
     writePoints(X, in.like, dst);
 }
 
@@ -523,18 +701,31 @@ int relaxMeshFoldOvers(InputArray vertices, InputArray faces, InputArray targetN
 TrilateralMeshParams deriveMeshParams(InputArray vertices, InputArray faces, double sigmaSpace, double beta,
                                       int tuning, int solver, const TrilateralMeshParams& overrides)
 {
-    checkNonNegative(sigmaSpace, "sigmaSpace");
-    impl::checkBeta(beta);
-    impl::checkTuning(tuning);
-    checkOverrides(overrides);
-    solver = resolveSolver(solver);
+    Settings s;
+    s.sigmaSpace = sigmaSpace;
+    s.beta = beta;
+    s.tuning = tuning;
+    s.solver = solver;
+    s.overrides = overrides;
+    checkSettings(s);
     Input in;
     loadMesh(vertices, faces, in);
     std::vector<Vec3d> N;
     areaWeightedVertexNormals(in.topo, in.geom, in.geom.normal, N);
-    const TrilateralMeshParams base = baseParams(in, N, sigmaSpace, solver, -1, overrides);
-    return deriveIterationParams(base, beta, tuning, normalNoise(in.topo, in.geom), distanceNoise(in.topo, in.X, N),
-                                 overrides);
+    std::vector<double> edge;
+    LocalScale atVertex, atFace;
+    return deriveForMesh(in, N, s, resolveSolver(solver), edge, atVertex, atFace);
+}
+
+double estimateMeshNoise(InputArray vertices, InputArray faces)
+{
+    Input in;
+    loadMesh(vertices, faces, in);
+    std::vector<Vec3d> N;
+    areaWeightedVertexNormals(in.topo, in.geom, in.geom.normal, N);
+    std::vector<double> edge;
+    vertexEdgeLengths(in.topo, in.X, edge);
+    return positionNoise(in.topo, in.X, N, edge);
 }
 
 } // namespace stages

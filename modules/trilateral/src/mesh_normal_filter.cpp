@@ -21,12 +21,11 @@ int stripesFor(int n)
 }
 
 void smoothVertexNormals(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
-                         double sigmaSpace, double sigmaNormal, double windowRadius, std::vector<Vec3d>& out)
+                         const LocalScale& scale, double sigmaNormal, std::vector<Vec3d>& out)
 {
     const int nv = t.numVertices;
     out.resize(nv);
-    const double kc = impl::negInvTwoSigma2(sigmaSpace, 1), ks = impl::negInvTwoSigma2(sigmaNormal, 1);
-    const double r2 = windowRadius * windowRadius;
+    const double ks = impl::negInvTwoSigma2(sigmaNormal, 1);
     parallel_for_(Range(0, nv), [&](const Range& range) {
         Scratch s(nv);
         for (int v = range.start; v < range.end; v++)
@@ -35,18 +34,10 @@ void smoothVertexNormals(const Topology& t, const std::vector<Vec3d>& X, const s
             if (N[v] == Vec3d())
                 continue;
             const Vec3d& x = X[v];
-            // The vertices joined to v within the window: breadth-first over edges.
-            s.queue.assign(1, v);
-            s.mark[v] = v;
-            for (size_t h = 0; h < s.queue.size(); h++)
-                for (const int* w = t.vertexVertices.begin(s.queue[h]); w != t.vertexVertices.end(s.queue[h]); ++w)
-                {
-                    if (s.mark[*w] == v)
-                        continue;
-                    s.mark[*w] = v;
-                    if (dist2(X[*w], x) <= r2 && N[*w] != Vec3d())
-                        s.queue.push_back(*w);
-                }
+            const double r2 = scale.window(v) * scale.window(v), kc = impl::negInvTwoSigma2(scale.sigma[v], 1);
+            // The vertices joined to v within the window.
+            s.start(v, v);
+            growRegion(t.vertexVertices, v, s, [&](int w) { return dist2(X[w], x) <= r2 && N[w] != Vec3d(); });
             const int n = (int)s.queue.size();
             s.a.resize(n);
             for (int i = 0; i < n; i++)
@@ -66,84 +57,68 @@ void smoothVertexNormals(const Topology& t, const std::vector<Vec3d>& X, const s
 }
 
 void filterFaceNormals(const Topology& t, const FaceGeometry& g, const TrilateralMeshParams& p,
-                       std::vector<Vec3d>& out, std::vector<int>* regionSize)
+                       const LocalScale& scale, std::vector<Vec3d>& out, std::vector<int>* regionSize)
 {
     const int nf = (int)t.faces.size();
     out = g.normal;
     if (regionSize)
         regionSize->assign(nf, 0);
-    std::vector<Vec3d> theta(g.normal);
-    const double kc = impl::negInvTwoSigma2(p.sigmaSpace, 1);
     const double ks = impl::negInvTwoSigma2(p.sigmaNormal, 1);
     const double kn = impl::negInvTwoSigma2(p.sigmaNormalRange, 1);
-    const double r2 = p.windowRadius * p.windowRadius, R2 = p.regionThreshold * p.regionThreshold;
-
-    // Eqs. 4-5: the faces joined to f through edges, within the window.
+    const double R2 = p.regionThreshold * p.regionThreshold;
+    // Each face's region depends on its own N_theta alone (and on the input normals), so both
+    // steps run face by face, the region search reusing the window that Eqs. 4-5 found.
     parallel_for_(Range(0, nf), [&](const Range& range) {
         Scratch s(nf);
+        std::vector<int> inWindow(nf, -1);
         for (int f = range.start; f < range.end; f++)
         {
             if (!g.valid[f])
                 continue;
             const Vec3d &x = g.centroid[f], &n0 = g.normal[f];
-            s.queue.assign(1, f);
-            s.mark[f] = f;
-            for (size_t h = 0; h < s.queue.size(); h++)
-                for (const int* q = t.faceFaces.begin(s.queue[h]); q != t.faceFaces.end(s.queue[h]); ++q)
-                {
-                    if (s.mark[*q] == f)
-                        continue;
-                    s.mark[*q] = f;
-                    if (g.valid[*q] && dist2(g.centroid[*q], x) <= r2)
-                        s.queue.push_back(*q);
-                }
-            const int n = (int)s.queue.size();
+            const double r2 = scale.window(f) * scale.window(f), kc = impl::negInvTwoSigma2(scale.sigma[f], 1);
+            // Eqs. 4-5: the faces joined to f through edges, within the window.
+            s.start(f, f);
+            growRegion(t.faceFaces, f, s, [&](int q) { return g.valid[q] && dist2(g.centroid[q], x) <= r2; });
+            int n = (int)s.queue.size();
             s.a.resize(n);
             for (int i = 0; i < n; i++)
             {
                 const int q = s.queue[i];
+                inWindow[q] = f;
                 s.a[i] = kc * dist2(g.centroid[q], x) + ks * dist2(g.normal[q], n0);
             }
             hal::exp64f(s.a.data(), s.a.data(), n);
             Vec3d sum;
-            for (int i = 0; i < n; i++)
+            // Without the centre's own normal (queue[0]) when there are others: a face turned
+            // by noise (an impulse, a face flipped in its plane) would otherwise keep its normal,
+            // as no other face is near it.
+            for (int i = n > 1 ? 1 : 0; i < n; i++)
                 sum += g.normal[s.queue[i]] * s.a[i];
             const double len = norm(sum);
-            theta[f] = len > 0 ? sum * (1.0 / len) : n0;
-        }
-    }, stripesFor(nf));
+            const Vec3d nt = len > 0 ? sum * (1.0 / len) : n0;
 
-    // Eq. 12 and Eqs. 14-16. The region starts with the faces sharing a vertex with f, the
-    // smallest neighbourhood that holds a plane around it, and grows over similar faces.
-    parallel_for_(Range(0, nf), [&](const Range& range) {
-        Scratch s(nf);
-        for (int f = range.start; f < range.end; f++)
-        {
-            if (!g.valid[f])
-                continue;
-            const Vec3d &x = g.centroid[f], &nt = theta[f];
+            // Eq. 12 and Eqs. 14-16. The region starts with the faces sharing a vertex with f,
+            // the smallest neighbourhood that holds a plane around it, and grows over similar
+            // faces within the window (tagged -2 - f, apart from the window's search).
+            const int tag = -2 - f;
             s.queue.clear();
             for (int k = 0; k < 3; k++)
             {
                 const int v = t.faces[f][k];
                 for (const int* q = t.vertexFaces.begin(v); q != t.vertexFaces.end(v); ++q)
-                    if (s.mark[*q] != f)
+                    if (s.mark[*q] != tag)
                     {
-                        s.mark[*q] = f;
+                        s.mark[*q] = tag;
                         if (g.valid[*q])
                             s.queue.push_back(*q);
                     }
             }
-            for (size_t h = 0; h < s.queue.size(); h++)
-                for (const int* q = t.faceFaces.begin(s.queue[h]); q != t.faceFaces.end(s.queue[h]); ++q)
-                {
-                    if (s.mark[*q] == f)
-                        continue;
-                    s.mark[*q] = f;
-                    if (g.valid[*q] && dist2(g.normal[*q], nt) <= R2 && dist2(g.centroid[*q], x) <= r2)
-                        s.queue.push_back(*q);
-                }
-            const int n = (int)s.queue.size();
+            growRegion(t.faceFaces, tag, s, [&](int q) {
+                return g.valid[q] && dist2(g.normal[q], nt) <= R2 &&
+                       (inWindow[q] == f || dist2(g.centroid[q], x) <= r2);
+            });
+            n = (int)s.queue.size();
             if (regionSize)
                 (*regionSize)[f] = n;
             s.a.resize(n);
@@ -154,11 +129,11 @@ void filterFaceNormals(const Topology& t, const FaceGeometry& g, const Trilatera
             }
             hal::exp64f(s.a.data(), s.a.data(), n);
             // Eq. 15: N_theta + the weighted mean of (N_f - N_theta) is the weighted mean of N_f.
-            Vec3d sum;
+            sum = Vec3d();
             for (int i = 0; i < n; i++)
                 sum += g.normal[s.queue[i]] * s.a[i];
-            const double len = norm(sum);
-            out[f] = len > 0 ? sum * (1.0 / len) : nt;
+            const double l2 = norm(sum);
+            out[f] = l2 > 0 ? sum * (1.0 / l2) : nt;
         }
     }, stripesFor(nf));
 }

@@ -32,66 +32,130 @@ double median(std::vector<double>& d)
 
 } // namespace
 
-double normalNoise(const Topology& t, const FaceGeometry& g)
+void vertexEdgeLengths(const Topology& t, const std::vector<Vec3d>& X, std::vector<double>& out)
 {
-    std::vector<double> d;
-    d.reserve(t.faceFaces.items.size() / 2);
-    for (int f = 0; f < (int)t.faces.size(); f++)
+    const int nv = t.numVertices;
+    out.assign(nv, 0.0);
+    for (int v = 0; v < nv; v++)
     {
-        if (!g.valid[f])
-            continue;
-        for (const int* q = t.faceFaces.begin(f); q != t.faceFaces.end(f); ++q)
-            if (*q > f && g.valid[*q])
-                d.push_back(std::sqrt(dist2(g.normal[f], g.normal[*q])));
+        double sum = 0;
+        for (const int* u = t.vertexVertices.begin(v); u != t.vertexVertices.end(v); ++u)
+            sum += std::sqrt(dist2(X[*u], X[v]));
+        if (t.vertexVertices.count(v) > 0)
+            out[v] = sum / t.vertexVertices.count(v);
     }
-    return median(d);
 }
 
-double distanceNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N)
+void noiseResiduals(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                    const std::vector<double>& edge, std::vector<double>& along, std::vector<double>& across)
 {
-    std::vector<double> d;
-    d.reserve(t.numVertices);
-    for (int v = 0; v < t.numVertices; v++)
+    const int nv = t.numVertices;
+    const Adjacency& A = t.vertexVertices;
+    // Interior: no irregular edge at the vertex, and a normal; r needs the neighbours' offsets too.
+    std::vector<uchar> interior(nv, 0);
+    for (int v = 0; v < nv; v++)
+        interior[v] = A.count(v) > 0 && !t.onIrregularEdge[v] && N[v] != Vec3d() && edge[v] > 0;
+    // The offset of each vertex from the mean of its neighbours.
+    std::vector<Vec3d> offset(nv);
+    for (int v = 0; v < nv; v++)
     {
-        const int n = t.vertexVertices.count(v);
-        if (n == 0 || N[v] == Vec3d())
+        if (!interior[v])
             continue;
         Vec3d c;
-        for (const int* u = t.vertexVertices.begin(v); u != t.vertexVertices.end(v); ++u)
+        for (const int* u = A.begin(v); u != A.end(v); ++u)
             c += X[*u];
-        c *= 1.0 / n;
-        d.push_back(std::abs((X[v] - c).dot(N[v])));
+        offset[v] = X[v] - c * (1.0 / A.count(v));
     }
-    return median(d);
+    along.assign(nv, -1.0);
+    across.assign(nv, -1.0);
+    parallel_for_(Range(0, nv), [&](const Range& range) {
+        // Row v of (I - A)^2 = I - 2 A + A^2, accumulated over the two rings of v.
+        std::vector<double> row(nv, 0.0);
+        std::vector<int> touched;
+        for (int v = range.start; v < range.end; v++)
+        {
+            bool ok = interior[v];
+            for (const int* u = A.begin(v); ok && u != A.end(v); ++u)
+                ok = interior[*u];
+            if (!ok)
+                continue;
+            const double av = 1.0 / A.count(v);
+            Vec3d mean;
+            touched.assign(1, v);
+            row[v] = 1.0;
+            for (const int* u = A.begin(v); u != A.end(v); ++u)
+            {
+                mean += offset[*u];
+                if (row[*u] == 0.0)
+                    touched.push_back(*u);
+                row[*u] -= 2.0 * av;
+                const double au = 1.0 / A.count(*u);
+                for (const int* w = A.begin(*u); w != A.end(*u); ++w)
+                {
+                    if (row[*w] == 0.0)
+                        touched.push_back(*w);
+                    row[*w] += av * au;
+                }
+            }
+            double g2 = 0;
+            for (int w : touched)
+            {
+                // An entry may be listed twice when it cancelled to zero on the way: it is added
+                // once before being cleared.
+                g2 += row[w] * row[w];
+                row[w] = 0.0;
+            }
+            if (!(g2 > 0))
+                continue;
+            const Vec3d r = offset[v] - mean * av, n = N[v];
+            const double rn = r.dot(n), scale = 1.0 / (std::sqrt(g2) * edge[v]);
+            along[v] = std::abs(rn) * scale;
+            across[v] = norm(r - n * rn) * scale;
+        }
+    }, stripesFor(nv));
 }
 
-double normalSpread(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N, double radius)
+double positionNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                     const std::vector<double>& edge)
+{
+    std::vector<double> along, across, d;
+    noiseResiduals(t, X, N, edge, along, across);
+    for (double x : along)
+        if (x >= 0)
+            d.push_back(x);
+    return 1.4826 * median(d);
+}
+
+double tangentNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                    const std::vector<double>& edge)
+{
+    std::vector<double> along, across, d;
+    noiseResiduals(t, X, N, edge, along, across);
+    for (double x : across)
+        if (x >= 0)
+            d.push_back(x);
+    // The median of the length of a 2-D Gaussian vector is 1.1774 times its deviation per axis.
+    return median(d) / 1.1774;
+}
+
+double normalSpread(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                    const LocalScale& scale)
 {
     const int nv = t.numVertices;
     std::vector<Vec3d> avg(nv);
     std::vector<uchar> has(nv, 0);
-    const double r2 = radius * radius;
     parallel_for_(Range(0, nv), [&](const Range& range) {
         Scratch s(nv);
         for (int v = range.start; v < range.end; v++)
         {
             if (N[v] == Vec3d() || t.vertexFaces.count(v) == 0)
                 continue;
-            s.queue.assign(1, v);
-            s.mark[v] = v;
+            const double r2 = scale.sigma[v] * scale.sigma[v];
+            s.start(v, v);
+            growRegion(t.vertexVertices, v, s, [&](int w) { return dist2(X[w], X[v]) <= r2 && N[w] != Vec3d(); });
             Vec3d sum;
-            for (size_t h = 0; h < s.queue.size(); h++)
-            {
-                sum += N[s.queue[h]];
-                for (const int* w = t.vertexVertices.begin(s.queue[h]); w != t.vertexVertices.end(s.queue[h]); ++w)
-                {
-                    if (s.mark[*w] == v)
-                        continue;
-                    s.mark[*w] = v;
-                    if (dist2(X[*w], X[v]) <= r2 && N[*w] != Vec3d())
-                        s.queue.push_back(*w);
-                }
-            }
+            for (int u : s.queue)
+                sum += N[u];
             avg[v] = sum * (1.0 / (double)s.queue.size());
             has[v] = 1;
         }
@@ -118,26 +182,49 @@ double normalSpread(const Topology& t, const std::vector<Vec3d>& X, const std::v
     return 2.0 * std::sqrt(far2);
 }
 
-TrilateralMeshParams deriveIterationParams(const TrilateralMeshParams& base, double beta, int tuning,
-                                           double nNoise, double dNoise, const TrilateralMeshParams& o)
+void setRanges(TrilateralMeshParams& p, double beta, int tuning, double noise, const TrilateralMeshParams& o)
 {
-    TrilateralMeshParams p = base;
     const bool noiseAware = tuning == TRILATERAL_TUNING_NOISE_AWARE;
-    p.normalNoise = noiseAware ? nNoise : 0.0;
-    p.distanceNoise = noiseAware ? dNoise : 0.0;
+    noise = std::max(noise, kNoiseFloor);
     // §3.3 with normals for gradients: sigma_s_theta = beta * spread (Eq. 11) and
-    // R = sigma_s = sigma_s_theta. The distance range is a length: the normal scale times the
-    // sample spacing (the mean edge), as sigma_s = sigma_s_theta equates the two for images at one
-    // sample per pixel.
-    const double theta = o.sigmaNormal > 0 ? o.sigmaNormal : beta * p.normalSpread;
-    // Noise floors: two typical differences of noisy normals, and two typical vertex offsets, so
-    // that noise is averaged rather than taken for features. Where the noise is small they stay
-    // below the values of §3.3.
-    const double floorNormal = 2.0 * p.normalNoise, floorDistance = 2.0 * p.distanceNoise;
-    p.sigmaNormal = o.sigmaNormal > 0 ? o.sigmaNormal : std::max(theta, floorNormal);
-    p.regionThreshold = o.regionThreshold > 0 ? o.regionThreshold : std::max(theta, floorNormal);
-    p.sigmaNormalRange = o.sigmaNormalRange > 0 ? o.sigmaNormalRange : std::max(theta, floorNormal);
-    p.sigmaDistance = o.sigmaDistance > 0 ? o.sigmaDistance : std::max(theta * p.meanEdgeLength, floorDistance);
+    // R = sigma_s = sigma_s_theta; the distance range is a length, the normal scale times the sample
+    // spacing (the mean edge), as sigma_s = sigma_s_theta equates the two for images at one sample
+    // per pixel. Noise-aware: the ranges follow the normal noise the position noise causes, so
+    // that differences of normals up to it are averaged and larger ones kept.
+    const double theta = noiseAware ? kRangePerNormalNoise * kNormalNoisePerNoise * noise : beta * p.normalSpread;
+    p.sigmaNormal = o.sigmaNormal > 0 ? o.sigmaNormal : theta;
+    p.regionThreshold = o.regionThreshold > 0 ? o.regionThreshold : theta;
+    p.sigmaNormalRange = o.sigmaNormalRange > 0 ? o.sigmaNormalRange : theta;
+    p.sigmaDistance = o.sigmaDistance > 0 ? o.sigmaDistance
+                    : noiseAware ? kRangePerNormalNoise * noise * p.meanEdgeLength : theta * p.meanEdgeLength;
+}
+
+TrilateralMeshParams deriveParams(const MeshMeasures& m, double sigmaSpace, double beta, int tuning, int solver,
+                                  int iterations, const TrilateralMeshParams& o)
+{
+    TrilateralMeshParams p;
+    p.solver = solver;
+    p.meanEdgeLength = m.meanEdge;
+    p.sigmaSpace = sigmaSpace > 0 ? sigmaSpace : kSigmaSpacePerEdge * m.meanEdge;
+    p.windowRadius = kWindowPerSigma * p.sigmaSpace;
+    p.normalSpread = m.spread;
+    const bool noiseAware = tuning == TRILATERAL_TUNING_NOISE_AWARE;
+    const bool leastSquares = solver == TRILATERAL_MESH_SOLVER_LEAST_SQUARES;
+    p.iterations = iterations >= 0 ? iterations : leastSquares ? kLeastSquaresPasses : kClosedFormPasses;
+    // The noise floor keeps the derivation finite on a noise-free mesh.
+    const double noise = std::max(m.noise, kNoiseFloor);
+    p.distanceNoise = noiseAware ? m.noise * m.meanEdge : 0.0;
+    p.normalNoise = noiseAware ? kNormalNoisePerNoise * m.noise : 0.0;
+    setRanges(p, beta, tuning, m.noise, o);
+    // The fit trusts the input positions in inverse proportion to the noise variance.
+    // Across the normal, the noise is at most what the offsets across the normals show, and at most
+    // the noise along them (isotropic noise): on a mesh with noise along its normals only, the
+    // irregular sampling of the surface is not taken for noise.
+    const double across = std::max(std::min(m.tangentNoise, m.noise), kNoiseFloor);
+    const double trust = noiseAware ? (kReferenceNoise / noise) * (kReferenceNoise / noise) : 1.0;
+    const double trustAcross = noiseAware ? (kReferenceNoise / across) * (kReferenceNoise / across) : 1.0;
+    p.fitNormalWeight = o.fitNormalWeight > 0 ? o.fitNormalWeight : kFitNormalWeight * trust;
+    p.fitTangentWeight = o.fitTangentWeight > 0 ? o.fitTangentWeight : kFitTangentWeight * trustAcross;
     return p;
 }
 

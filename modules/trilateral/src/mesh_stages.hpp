@@ -28,32 +28,72 @@ struct Scratch
     std::vector<int> queue;
     std::vector<double> a, b;
     explicit Scratch(size_t items) : mark(items, -1) {}
+
+    //! Starts a search tagged @p tag from @p centre alone.
+    void start(int centre, int tag)
+    {
+        queue.assign(1, centre);
+        mark[centre] = tag;
+    }
 };
+
+/** The breadth-first region search that every stage shares: from the items already queued (and
+marked with @p tag), every neighbour in @p adj not yet marked is marked, and joins the region
+when accept(item) holds; the region grows from the items it holds. On return s.queue holds the
+region in the order found (the seeds first). An item is tested once per search. */
+template<typename Accept>
+void growRegion(const Adjacency& adj, int tag, Scratch& s, const Accept& accept)
+{
+    for (size_t h = 0; h < s.queue.size(); h++)
+        for (const int* q = adj.begin(s.queue[h]); q != adj.end(s.queue[h]); ++q)
+            if (s.mark[*q] != tag)
+            {
+                s.mark[*q] = tag;
+                if (accept(*q))
+                    s.queue.push_back(*q);
+            }
+}
 
 //! Stripes for parallel_for_ over n items: enough to balance, few enough that the per-stripe
 //! Scratch stays cheap. Results do not depend on it.
 int stripesFor(int n);
 
+/** The spatial scale of the filter at each centre (vertex or face): the domain sigma, from which
+the window radius (windowPerSigma times it) and the lengths of the range Gaussians follow. It is
+the user's sigmaSpace everywhere when given, else proportional to the local edge length, so that
+parts of a mesh at different scales are each filtered at their own. */
+struct LocalScale
+{
+    std::vector<double> sigma;
+    double windowPerSigma = 2.0;
+    double lengthPerSigma = 0;      //!< a length parameter (sigmaDistance) per unit of sigma
+
+    double window(int i) const { return windowPerSigma * sigma[i]; }
+};
+
 /** Eqs. 4-5 with vertex normals in place of gradients: each normal becomes the normalised sum of
-the normals of the vertices around it (those joined to it by edges within windowRadius),
-weighted by a Gaussian of sigmaSpace on the 3-D distance and one of sigmaNormal on the difference
-of normals. Zero normals stay zero and take no part. */
+the normals of the vertices around it (those joined to it by edges within its window), weighted
+by a Gaussian of its sigma on the 3-D distance and one of sigmaNormal on the difference of
+normals. Zero normals stay zero and take no part. */
 void smoothVertexNormals(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
-                         double sigmaSpace, double sigmaNormal, double windowRadius, std::vector<Vec3d>& out);
+                         const LocalScale& scale, double sigmaNormal, std::vector<Vec3d>& out);
 
 /** Eq. 12 (the region of every vertex: its valid faces, grown by breadth-first search over shared
 edges to faces whose normal differs from Ntheta by at most regionThreshold and whose centroid lies
-within windowRadius), Eqs. 14-16 (Nout) and Eqs. 17-19 (Xout, moved along Ntheta).
-regionSize, when given, receives the number of faces in each region. */
+within the vertex's window), Eqs. 14-16 (Nout) and Eqs. 17-19 (Xout, moved along Ntheta), with
+the sigmaNormalRange and regionThreshold of @p p and the vertex scales of @p scale (the distance
+range is scale.lengthPerSigma times the vertex's sigma). regionSize, when given, receives the
+number of faces in each region. */
 void filterVertices(const Topology& t, const std::vector<Vec3d>& X, const FaceGeometry& g,
-                    const std::vector<Vec3d>& Ntheta, const TrilateralMeshParams& p,
+                    const std::vector<Vec3d>& Ntheta, const TrilateralMeshParams& p, const LocalScale& scale,
                     std::vector<Vec3d>& Nout, std::vector<Vec3d>& Xout, std::vector<int>* regionSize);
 
 /** The normal filter of §4.2.1 centred at each face (centroid and normal of the face in place of
-the vertex): Eqs. 4-5 over the faces connected to it within windowRadius, then the region of
-Eq. 12 grown from the faces that share a vertex with it, then Eqs. 14-16. */
+the vertex), with the face scales of @p scale and the sigmaNormal, regionThreshold and
+sigmaNormalRange of @p p: Eqs. 4-5 over the faces connected to it within its window, then the
+region of Eq. 12 grown from the faces that share a vertex with it, then Eqs. 14-16. */
 void filterFaceNormals(const Topology& t, const FaceGeometry& g, const TrilateralMeshParams& p,
-                       std::vector<Vec3d>& out, std::vector<int>* regionSize);
+                       const LocalScale& scale, std::vector<Vec3d>& out, std::vector<int>* regionSize);
 
 //! Per active face, the normalised sum of its vertices' normals (the closed form's filtered
 //! normal of a face); 0 where the sum vanishes and for inactive faces.
@@ -73,21 +113,67 @@ to the mean target of their faces, through guardFoldOvers; vertices on boundary 
 edges stay. Returns the number of vertices moved (before the guard). */
 int relaxFoldedFaces(const Topology& t, const std::vector<Vec3d>& target, std::vector<Vec3d>& X);
 
-//! Median of |n_f - n_g| over the edges between two valid faces (robust scale of normal noise).
-double normalNoise(const Topology& t, const FaceGeometry& g);
+//! Per vertex, the mean length of the edges at it; 0 for a vertex of no edge.
+void vertexEdgeLengths(const Topology& t, const std::vector<Vec3d>& X, std::vector<double>& out);
 
-//! Median distance from each vertex to the plane through the mean of its neighbours, orthogonal
-//! to its normal (robust scale of position noise).
-double distanceNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N);
+/** The noise of the vertex positions along the normals, in units of the local edge length: a
+robust estimate that the surface's own curvature does not enter (see stages::estimateMeshNoise).
+Per vertex v, the offset of v from the mean of its neighbours along its normal, d_v, is compared
+with the mean of its neighbours' offsets: r_v = d_v - mean d_u. A smooth surface gives offsets
+that vary slowly, so r cancels them; independent noise of deviation s along the normals gives
+r_v a deviation of s times the norm of row v of (I - A)^2 (A the averaging over neighbours),
+computed exactly per vertex. The estimate is the median of |r_v| / (norm_v l_v) over the interior
+vertices (of no boundary or non-manifold edge, nor next to one), scaled by 1.4826 (a Gaussian's
+median absolute deviation). */
+double positionNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                     const std::vector<double>& edge);
+
+//! Per vertex, |r_v| / (norm_v l_v) of positionNoise (along the normal) and the same for the
+//! component of the vector residual across the normal; -1 where not defined.
+void noiseResiduals(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                    const std::vector<double>& edge, std::vector<double>& along, std::vector<double>& across);
+
+//! The deviation per tangent axis of the noise across the normals, as positionNoise estimates it
+//! along them.
+double tangentNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                    const std::vector<double>& edge);
+
+// The constants of the derivation (see TrilateralMeshParams). They were chosen on the "tune" half
+// of the meshes of scripts/eval_mesh.py; kNormalNoisePerNoise is a calibration on a noisy plane.
+const double kSigmaSpacePerEdge = 1.0;      //!< sigmaSpace in local edge lengths
+const double kWindowPerSigma = 2.0;         //!< window radius in sigmas
+const double kNormalNoisePerNoise = 1.5;    //!< median |n_f - n_g| of adjacent faces per unit of noise (in edges)
+const double kRangePerNormalNoise = 2.0;    //!< the first pass's ranges in units of that normal noise
+const double kNoiseFloor = 0.01;            //!< the least noise assumed, in edges
+const double kReferenceNoise = 0.3;         //!< the noise at which the fit weights are kFit*Weight
+const double kFitNormalWeight = 0.3;
+const double kFitTangentWeight = 1.0;
+const double kMembraneWeight = 4.0;         //!< weight of the tangential membrane term of the fit
+const int kLeastSquaresPasses = 4, kClosedFormPasses = 2;
+const double kConvergence = 1e-3;           //!< a pass moving no vertex by more edges than this ends the passes
+const double kFitTolerance = 1e-3;          //!< relative (preconditioned) residual of the fit
+
+//! What the derivation of the parameters reads from a mesh.
+struct MeshMeasures
+{
+    double meanEdge = 0;    //!< mean edge length
+    double spread = 0;      //!< normalSpread
+    double noise = 0;       //!< positionNoise, in local edge lengths
+    double tangentNoise = 0;    //!< tangentNoise, in local edge lengths
+};
+
+//! The range parameters of @p p (sigmaNormal, regionThreshold, sigmaNormalRange, sigmaDistance)
+//! for a noise level (in local edge lengths); overrides (> 0) win.
+void setRanges(TrilateralMeshParams& p, double beta, int tuning, double noise, const TrilateralMeshParams& overrides);
+
+//! The parameters (see TrilateralMeshParams) from the measures of a mesh; overrides (> 0) win.
+TrilateralMeshParams deriveParams(const MeshMeasures& m, double sigmaSpace, double beta, int tuning, int solver,
+                                  int iterations, const TrilateralMeshParams& overrides);
 
 //! The mesh analogue of max G_avg - min G_avg (Eq. 11): the normals averaged over the vertices
-//! within @p radius of each vertex; twice the largest distance of one of them from their mean.
-double normalSpread(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N, double radius);
-
-//! The derived parameters for one iteration (see TrilateralMeshParams); spread is fixed per mesh.
-TrilateralMeshParams deriveIterationParams(const TrilateralMeshParams& base, double beta, int tuning,
-                                           double normalNoise, double distanceNoise,
-                                           const TrilateralMeshParams& overrides);
+//! within each vertex's sigma; twice the largest distance of one of them from their mean.
+double normalSpread(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                    const LocalScale& scale);
 
 }}} // namespace cv::trilateral::mesh
 

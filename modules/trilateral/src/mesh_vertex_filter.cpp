@@ -16,7 +16,7 @@ namespace trilateral {
 namespace mesh {
 
 void filterVertices(const Topology& t, const std::vector<Vec3d>& X, const FaceGeometry& g,
-                    const std::vector<Vec3d>& Ntheta, const TrilateralMeshParams& p,
+                    const std::vector<Vec3d>& Ntheta, const TrilateralMeshParams& p, const LocalScale& scale,
                     std::vector<Vec3d>& Nout, std::vector<Vec3d>& Xout, std::vector<int>* regionSize)
 {
     const int nv = t.numVertices, nf = (int)t.faces.size();
@@ -24,10 +24,8 @@ void filterVertices(const Topology& t, const std::vector<Vec3d>& X, const FaceGe
     Xout.resize(nv);
     if (regionSize)
         regionSize->assign(nv, 0);
-    const double kc = impl::negInvTwoSigma2(p.sigmaSpace, 1);
     const double kn = impl::negInvTwoSigma2(p.sigmaNormalRange, 1);
-    const double kd = impl::negInvTwoSigma2(p.sigmaDistance, 1);
-    const double r2 = p.windowRadius * p.windowRadius, R2 = p.regionThreshold * p.regionThreshold;
+    const double R2 = p.regionThreshold * p.regionThreshold;
     parallel_for_(Range(0, nv), [&](const Range& range) {
         Scratch s(nf);
         std::vector<double> dist;
@@ -38,6 +36,8 @@ void filterVertices(const Topology& t, const std::vector<Vec3d>& X, const FaceGe
             Xout[v] = x;
             if (nt == Vec3d())
                 continue;
+            const double r2 = scale.window(v) * scale.window(v), kc = impl::negInvTwoSigma2(scale.sigma[v], 1);
+            const double kd = impl::negInvTwoSigma2(scale.lengthPerSigma * scale.sigma[v], 1);
             // Eq. 12. The region always holds the valid faces around v (the smallest one that
             // holds a plane through v: without them, a vertex whose own faces are outliers would
             // never move) and grows over edges to faces whose normal is within R of N_theta.
@@ -48,15 +48,9 @@ void filterVertices(const Topology& t, const std::vector<Vec3d>& X, const FaceGe
                 if (g.valid[*f])
                     s.queue.push_back(*f);
             }
-            for (size_t h = 0; h < s.queue.size(); h++)
-                for (const int* q = t.faceFaces.begin(s.queue[h]); q != t.faceFaces.end(s.queue[h]); ++q)
-                {
-                    if (s.mark[*q] == v)
-                        continue;
-                    s.mark[*q] = v;
-                    if (g.valid[*q] && dist2(g.normal[*q], nt) <= R2 && dist2(g.centroid[*q], x) <= r2)
-                        s.queue.push_back(*q);
-                }
+            growRegion(t.faceFaces, v, s, [&](int q) {
+                return g.valid[q] && dist2(g.normal[q], nt) <= R2 && dist2(g.centroid[q], x) <= r2;
+            });
             const int n = (int)s.queue.size();
             if (regionSize)
                 (*regionSize)[v] = n;

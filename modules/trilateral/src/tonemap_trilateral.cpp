@@ -8,6 +8,7 @@
 #include "precomp.hpp"
 #include "opencv2/trilateral/tonemap.hpp"
 #include "tonemap_base.hpp"
+#include "algorithm_io.hpp"
 
 #include "opencv2/core/hal/hal.hpp"
 
@@ -247,24 +248,14 @@ public:
 
     void read(const FileNode& fn) CV_OVERRIDE
     {
-        const FileNode name = fn["name"];
-        CV_Assert(name.isString() && (String)name == getDefaultName());
-        // Through the setters, so that a bad file is reported like a bad argument; an absent
-        // entry keeps the current value.
-        if (!fn["gamma"].empty())
-            setGamma((float)fn["gamma"]);
-        if (!fn["contrast"].empty())
-            setContrast((float)fn["contrast"]);
-        if (!fn["saturation"].empty())
-            setSaturation((float)fn["saturation"]);
-        if (!fn["sigmaSpace"].empty())
-            setSigmaSpace((float)fn["sigmaSpace"]);
-        if (!fn["beta"].empty())
-            setBeta((float)fn["beta"]);
-        if (!fn["sigmaRange"].empty())
-            setSigmaRange((float)fn["sigmaRange"]);
-        if (!fn["baseFilter"].empty())
-            setBaseFilter((int)fn["baseFilter"]);
+        impl::checkAlgorithmName(fn, getDefaultName());
+        impl::readParam(fn, "gamma", this, &TonemapTrilateral::setGamma);
+        impl::readParam(fn, "contrast", this, &TonemapTrilateral::setContrast);
+        impl::readParam(fn, "saturation", this, &TonemapTrilateral::setSaturation);
+        impl::readParam(fn, "sigmaSpace", this, &TonemapTrilateral::setSigmaSpace);
+        impl::readParam(fn, "beta", this, &TonemapTrilateral::setBeta);
+        impl::readParam(fn, "sigmaRange", this, &TonemapTrilateral::setSigmaRange);
+        impl::readParam(fn, "baseFilter", this, &TonemapTrilateral::setBaseFilter);
     }
 
     String getDefaultName() const CV_OVERRIDE { return "trilateral.TonemapTrilateral"; }

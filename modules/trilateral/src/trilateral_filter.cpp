@@ -8,6 +8,7 @@
 #include "precomp.hpp"
 #include "stages_impl.hpp"
 #include "window.hpp"
+#include "algorithm_io.hpp"
 
 namespace cv {
 namespace trilateral {
@@ -217,16 +218,14 @@ public:
 
     void read(const FileNode& fn) CV_OVERRIDE
     {
-        const FileNode name = fn["name"];
-        CV_Assert(name.isString() && (String)name == getDefaultName());
-        // Through the setters, so that a bad file is reported like a bad argument.
-        setSigmaSpace((double)fn["sigmaSpace"]);
-        setBeta((double)fn["beta"]);
-        setTuning((int)fn["tuning"]);
-        setSigmaGradient((double)fn["sigmaGradient"]);
-        setRegionThreshold((double)fn["regionThreshold"]);
-        setSigmaRange((double)fn["sigmaRange"]);
-        setMaxRegionLevel(fn["maxRegionLevel"].empty() ? -1 : (int)fn["maxRegionLevel"]);
+        impl::checkAlgorithmName(fn, getDefaultName());
+        impl::readParam(fn, "sigmaSpace", this, &TrilateralFilter::setSigmaSpace);
+        impl::readParam(fn, "beta", this, &TrilateralFilter::setBeta);
+        impl::readParam(fn, "tuning", this, &TrilateralFilter::setTuning);
+        impl::readParam(fn, "sigmaGradient", this, &TrilateralFilter::setSigmaGradient);
+        impl::readParam(fn, "regionThreshold", this, &TrilateralFilter::setRegionThreshold);
+        impl::readParam(fn, "sigmaRange", this, &TrilateralFilter::setSigmaRange);
+        impl::readParam(fn, "maxRegionLevel", this, &TrilateralFilter::setMaxRegionLevel);
     }
 
     String getDefaultName() const CV_OVERRIDE { return "trilateral.TrilateralFilter"; }

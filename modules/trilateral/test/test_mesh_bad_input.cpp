@@ -178,23 +178,6 @@ TEST(TrilateralMeshBadInput, fold_over_stages)
     EXPECT_TRUE(out.empty());
 }
 
-TEST(TrilateralMeshBadInput, ceres_solver_in_a_build_without_it)
-{
-    const Mesh m = noisyCube();
-    const bool have = stages::deriveMeshParams(m.V, m.F).solver == TRILATERAL_MESH_SOLVER_CERES;
-    Mat out;
-    if (have)
-    {
-        EXPECT_NO_THROW(trilateralMeshFilter(m.V, m.F, out, 0, TRILATERAL_MESH_SOLVER_CERES));
-        return;
-    }
-    const cv::Exception err = thrown([&] { trilateralMeshFilter(m.V, m.F, out, 0, TRILATERAL_MESH_SOLVER_CERES); });
-    EXPECT_EQ(err.code, Error::StsNotImplemented);
-    EXPECT_NE(err.err.find("Ceres"), std::string::npos) << err.err;
-    // AUTO falls back to the closed form.
-    EXPECT_NO_THROW(trilateralMeshFilter(m.V, m.F, out));
-}
-
 TEST(TrilateralMeshBadInput, empty_mesh)
 {
     Mat out = Mat::ones(3, 3, CV_64F), normals = Mat::ones(3, 3, CV_64F);

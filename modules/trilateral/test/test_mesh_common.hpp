@@ -7,8 +7,10 @@
 #ifndef OPENCV_TRILATERAL_TEST_MESH_COMMON_HPP
 #define OPENCV_TRILATERAL_TEST_MESH_COMMON_HPP
 
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <tuple>
 #include <vector>
 
@@ -191,6 +193,131 @@ inline Mesh addNoiseAlongNormals(const Mesh& m, double sigmaEdges, uint64 seed)
     return r;
 }
 
+//! A torus of 2 n m triangles (radii 3 and 1, n steps around the axis, m around the tube).
+inline Mesh makeTorus(int n, int m)
+{
+    std::vector<Vec3d> v;
+    std::vector<Vec3i> f;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < m; j++)
+        {
+            const double u = 2 * CV_PI * i / n, w = 2 * CV_PI * j / m;
+            v.push_back(Vec3d((3 + std::cos(w)) * std::cos(u), (3 + std::cos(w)) * std::sin(u), std::sin(w)));
+        }
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < m; j++)
+        {
+            const int a = i * m + j, b = ((i + 1) % n) * m + j;
+            const int c = ((i + 1) % n) * m + (j + 1) % m, d = i * m + (j + 1) % m;
+            f.push_back(Vec3i(a, b, c));
+            f.push_back(Vec3i(a, c, d));
+        }
+    return Mesh{fromRows(v), fromRows(f)};
+}
+
+//! Unit area-weighted vertex normals (the faces' cross products summed).
+inline std::vector<Vec3d> areaNormals(const Mesh& m)
+{
+    std::vector<Vec3d> vn(m.V.rows);
+    for (int f = 0; f < m.F.rows; f++)
+    {
+        const Vec3d a = rowOf(m.V, m.F.at<int>(f, 0)), b = rowOf(m.V, m.F.at<int>(f, 1)), c = rowOf(m.V, m.F.at<int>(f, 2));
+        for (int k = 0; k < 3; k++)
+            vn[m.F.at<int>(f, k)] += (b - a).cross(c - a);
+    }
+    for (Vec3d& n : vn)
+        n *= 1.0 / std::max(cv::norm(n), 1e-300);
+    return vn;
+}
+
+//! The three kinds of noise of the evaluation (scripts/eval_mesh.py), sigma in mean edge lengths:
+//! Gaussian along the normals, Gaussian in random directions, and impulsive (5 % of the vertices,
+//! Gaussian along the normal).
+enum NoiseKind { NOISE_ALONG_NORMALS, NOISE_RANDOM_DIRECTIONS, NOISE_IMPULSIVE };
+
+inline Mesh addNoise(const Mesh& m, NoiseKind kind, double sigmaEdges, uint64 seed)
+{
+    Mesh r{m.V.clone(), m.F};
+    const std::vector<Vec3d> vn = areaNormals(m);
+    RNG rng(seed);
+    const double s = sigmaEdges * meanEdge(m);
+    for (int i = 0; i < r.V.rows; i++)
+    {
+        Vec3d d = vn[i];
+        if (kind == NOISE_RANDOM_DIRECTIONS)
+        {
+            d = Vec3d(rng.gaussian(1.0), rng.gaussian(1.0), rng.gaussian(1.0));
+            d *= 1.0 / cv::norm(d);
+        }
+        else if (kind == NOISE_IMPULSIVE && rng.uniform(0.0, 1.0) >= 0.05)
+            continue;
+        const double e = rng.gaussian(s);
+        for (int k = 0; k < 3; k++)
+            r.V.at<double>(i, k) += e * d[k];
+    }
+    return r;
+}
+
+//! The triangles of an OBJ ("v", "f") or OFF file; empty when it cannot be read.
+inline Mesh readMeshFile(const std::string& path)
+{
+    std::ifstream in(path.c_str());
+    std::vector<Vec3d> v;
+    std::vector<Vec3i> f;
+    if (!in.is_open())
+        return Mesh();
+    const bool off = path.size() > 4 && path.substr(path.size() - 4) == ".off";
+    std::string line;
+    if (off)
+    {
+        int nv = 0, nf = 0, ne = 0;
+        std::getline(in, line);   // "OFF"
+        in >> nv >> nf >> ne;
+        for (int i = 0; i < nv; i++)
+        {
+            Vec3d p;
+            in >> p[0] >> p[1] >> p[2];
+            v.push_back(p);
+        }
+        for (int i = 0; i < nf; i++)
+        {
+            int k;
+            Vec3i t;
+            in >> k >> t[0] >> t[1] >> t[2];
+            CV_Assert(k == 3);
+            f.push_back(t);
+        }
+    }
+    else
+        while (std::getline(in, line))
+        {
+            std::istringstream ls(line);
+            std::string tag;
+            ls >> tag;
+            if (tag == "v")
+            {
+                Vec3d p;
+                ls >> p[0] >> p[1] >> p[2];
+                v.push_back(p);
+            }
+            else if (tag == "f")
+            {
+                Vec3i t;
+                for (int k = 0; k < 3; k++)
+                {
+                    std::string corner;
+                    ls >> corner;
+                    const int i = std::stoi(corner.substr(0, corner.find('/')));
+                    t[k] = i > 0 ? i - 1 : (int)v.size() + i;
+                }
+                f.push_back(t);
+            }
+        }
+    if (v.empty() || f.empty())
+        return Mesh();
+    return Mesh{fromRows(v), fromRows(f)};
+}
+
 inline std::vector<std::vector<int> > vertexFaces(const Mesh& m)
 {
     std::vector<std::vector<int> > vf(m.V.rows);
@@ -333,23 +460,13 @@ inline Mesh transformed(const Mesh& m, const Matx33d& R, const Vec3d& t)
     return r;
 }
 
-//! Whether this build has the Ceres solver (TRILATERAL_MESH_SOLVER_AUTO then picks it).
-inline bool haveCeres()
-{
-    const Mesh m = makeGrid(3);
-    return stages::deriveMeshParams(m.V, m.F).solver == TRILATERAL_MESH_SOLVER_CERES;
-}
-
-//! The solvers this build can run.
+//! The two pipelines.
 inline std::vector<int> solvers()
 {
-    std::vector<int> s{TRILATERAL_MESH_SOLVER_CLOSED_FORM};
-    if (haveCeres())
-        s.push_back(TRILATERAL_MESH_SOLVER_CERES);
-    return s;
+    return std::vector<int>{TRILATERAL_MESH_SOLVER_CLOSED_FORM, TRILATERAL_MESH_SOLVER_LEAST_SQUARES};
 }
 
-inline std::string solverName(int s) { return s == TRILATERAL_MESH_SOLVER_CERES ? "ceres" : "closed form"; }
+inline std::string solverName(int s) { return s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? "least squares" : "closed form"; }
 
 }} // namespace opencv_test::mesh_test
 

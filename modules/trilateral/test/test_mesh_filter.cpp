@@ -29,7 +29,7 @@ TEST(TrilateralMesh, noisy_plane_becomes_flat)
         trilateralMeshFilter(noisy.V, noisy.F, out.V, 0, s);
         // Flat: face normals within a few degrees of the plane's (28 degrees before); the largest
         // height deviation, which long-wavelength noise dominates, less than half the input's.
-        EXPECT_LT(meanNormalAngleTo(out, Vec3d(0, 0, 1)), s == TRILATERAL_MESH_SOLVER_CERES ? 2.5 : 3.0);
+        EXPECT_LT(meanNormalAngleTo(out, Vec3d(0, 0, 1)), s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? 2.5 : 3.0);
         EXPECT_LT(maxAbsDeviationFromMeanZ(out), 0.5 * maxAbsDeviationFromMeanZ(noisy));
         // No shrinkage: the extent in the plane stays within 1 % of the input's.
         EXPECT_GT(extent(out, 0), 0.99 * extent(noisy, 0));
@@ -53,7 +53,7 @@ TEST(TrilateralMesh, noisy_cube_keeps_edges_and_flattens_sides)
         Mesh out{Mat(), noisy.F};
         trilateralMeshFilter(noisy.V, noisy.F, out.V, 0, s);
         const EdgeAngles after = cubeEdgeAngles(out, clean);
-        if (s == TRILATERAL_MESH_SOLVER_CERES)
+        if (s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES)
         {
             // Dihedral angles: near 0 within the sides, near 90 degrees across the cube's edges.
             EXPECT_LT(after.flatMean, 1.5);
@@ -112,7 +112,7 @@ TEST(TrilateralMesh, derived_parameters_of_a_clean_cube)
     EXPECT_NEAR(p.sigmaNormal, 0.15 * p.normalSpread, 1e-12);
     EXPECT_EQ(p.normalNoise, 0.0);
     EXPECT_EQ(p.regionThreshold, p.sigmaNormal);
-    EXPECT_EQ(p.iterations, p.solver == TRILATERAL_MESH_SOLVER_CERES ? 8 : 2);
+    EXPECT_EQ(p.iterations, p.solver == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? 8 : 2);
     // An explicit sigma and overrides.
     TrilateralMeshParams o;
     o.regionThreshold = 0.123;
@@ -437,8 +437,8 @@ TEST(TrilateralMeshStages, face_normal_filter_keeps_sharp_edges)
 }
 
 // The fit against the minimiser of its energy, solved densely: each face's edges orthogonal to
-// its normal, plus the anchor terms (see TRILATERAL_MESH_SOLVER_CERES).
-TEST(TrilateralMeshStages, ceres_fit_minimises_its_energy)
+// its normal, plus the anchor terms (see TRILATERAL_MESH_SOLVER_LEAST_SQUARES).
+TEST(TrilateralMeshStages, least_squares_fit_minimises_its_energy)
 {
     const Mesh noisy = addNoiseAlongZ(makeGrid(8), 0.3, 17);
     // Target: a roof, two planes meeting along x = 3.5, so that the anchor normals (area-weighted
@@ -458,11 +458,6 @@ TEST(TrilateralMeshStages, ceres_fit_minimises_its_energy)
     p.fitTangentWeight = 2.0;
     p.meanEdgeLength = 1.0;
     Mat out;
-    if (!haveCeres())
-    {
-        EXPECT_THROW(stages::fitMeshToFaceNormals(noisy.V, noisy.F, fn, noisy.V, out, p), cv::Exception);
-        GTEST_SKIP() << "built without Ceres";
-    }
     stages::fitMeshToFaceNormals(noisy.V, noisy.F, fn, noisy.V, out, p);
     const int nv = noisy.V.rows;
     std::vector<Vec3d> m(nv);

@@ -102,13 +102,15 @@ TEST(TrilateralMeshFoldOvers, no_face_turned_over_at_a_noisy_sharp_ridge)
 
 // One iteration of the filter is the vertex update, one relaxation step, and the safeguard over
 // the whole displacement; on the ridge, the fit alone turns faces over and the rest undoes it.
-TEST(TrilateralMeshFoldOvers, ceres_fit_alone_turns_faces_over_and_the_safeguard_prevents_it)
+TEST(TrilateralMeshFoldOvers, fit_alone_turns_faces_over_and_the_safeguard_prevents_it)
 {
-    if (!haveCeres())
-        GTEST_SKIP() << "built without Ceres";
     const Mesh noisy = noisyRidge();
-    const TrilateralMeshParams p = stages::deriveMeshParams(noisy.V, noisy.F, 0, 0.15, TRILATERAL_TUNING_NOISE_AWARE,
-                                                            TRILATERAL_MESH_SOLVER_CERES);
+    // An explicit sigma: the same at every face, as in the stage functions.
+    const double sigma = 1.5 * meanEdge(noisy);
+    TrilateralMeshParams p = stages::deriveMeshParams(noisy.V, noisy.F, sigma, 0.15, TRILATERAL_TUNING_NOISE_AWARE,
+                                                      TRILATERAL_MESH_SOLVER_LEAST_SQUARES);
+    // The fit in units of the local edge lengths, as in the filter.
+    p.meanEdgeLength = 0;
     Mat T, fit, relaxed, guarded;
     stages::trilateralMeshFaceNormals(noisy.V, noisy.F, T, p);
     stages::fitMeshToFaceNormals(noisy.V, noisy.F, T, noisy.V, fit, p);
@@ -139,7 +141,7 @@ TEST(TrilateralMeshFoldOvers, ceres_fit_alone_turns_faces_over_and_the_safeguard
     const int relaxedCount = stages::relaxMeshFoldOvers(fit, noisy.F, T, relaxed);
     EXPECT_GT(relaxedCount, 0);
     stages::guardMeshFoldOvers(noisy.V, noisy.F, T, relaxed, guarded);
-    Ptr<TrilateralMeshFilter> f = createTrilateralMeshFilter(0, TRILATERAL_MESH_SOLVER_CERES, 1);
+    Ptr<TrilateralMeshFilter> f = createTrilateralMeshFilter(sigma, TRILATERAL_MESH_SOLVER_LEAST_SQUARES, 1);
     Mat out, fn;
     f->filter(noisy.V, noisy.F, out);
     f->getFilteredFaceNormals(fn);
@@ -233,7 +235,6 @@ TEST(TrilateralMeshFoldOvers, relaxation_unfolds_a_face_lying_the_wrong_way_roun
     stages::trilateralMeshVertices(folded, grid.F, vertexUp, step, stepNormals, p);
     EXPECT_EQ(turnedOver(step, grid.F, T), before);
     // So does the fit: its edge terms vanish for a face in its target plane either way round.
-    if (haveCeres())
     {
         TrilateralMeshParams q;
         q.fitNormalWeight = 0.3;

@@ -99,16 +99,16 @@ TEST_P(TrilateralMeshPairs, default_parameters_denoise_without_shrinking)
     const Scores before = score(noisy, truth);
 
     std::vector<int> solvers{TRILATERAL_MESH_SOLVER_CLOSED_FORM};
-    if (stages::deriveMeshParams(noisy.V, noisy.F).solver == TRILATERAL_MESH_SOLVER_CERES)
-        solvers.push_back(TRILATERAL_MESH_SOLVER_CERES);
+    if (stages::deriveMeshParams(noisy.V, noisy.F).solver == TRILATERAL_MESH_SOLVER_LEAST_SQUARES)
+        solvers.push_back(TRILATERAL_MESH_SOLVER_LEAST_SQUARES);
     for (int s : solvers)
     {
-        SCOPED_TRACE(s == TRILATERAL_MESH_SOLVER_CERES ? "ceres" : "closed form");
+        SCOPED_TRACE(s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? "ceres" : "closed form");
         Mesh out{Mat(), noisy.F};
         Ptr<TrilateralMeshFilter> f = createTrilateralMeshFilter(0, s);
         f->filter(noisy.V, noisy.F, out.V);
         const Scores after = score(out, truth);
-        EXPECT_LT(after.ea, s == TRILATERAL_MESH_SOLVER_CERES ? c.ceresBound : c.closedBound);
+        EXPECT_LT(after.ea, s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? c.ceresBound : c.closedBound);
         EXPECT_LT(after.ev, before.ev);
         EXPECT_LE(after.turned, before.turned);
         // No fold-over made by the filter: no face more than 90 degrees from both its input

@@ -17,28 +17,28 @@ namespace trilateral {
 /** @brief The two pipelines of TrilateralMeshFilter: how normals are filtered and vertices moved. */
 enum TrilateralMeshSolver
 {
-    /** TRILATERAL_MESH_SOLVER_CERES in builds with the Ceres solver, otherwise
-    TRILATERAL_MESH_SOLVER_CLOSED_FORM; TrilateralMeshParams::solver tells which ran. The default:
-    on the evaluation pairs the Ceres pipeline's mean normal error is 5.1 degrees, the closed
-    form's 8.2 (see the module's documentation for the table). */
+    /** The default, TRILATERAL_MESH_SOLVER_LEAST_SQUARES, in every build. */
     TRILATERAL_MESH_SOLVER_AUTO = -1,
     /** The paper's pipeline @cite Choudhury2003 §4.2: trilateral filtering of vertex normals and the
     closed-form trilateral vertex filter (Eqs. 17-19). Fast; it blunts sharp creases (see
     trilateralMeshFilter). */
     TRILATERAL_MESH_SOLVER_CLOSED_FORM = 0,
     /** The normal filter of §4.2.1 centred at every face, then the vertex positions fitted to the
-    filtered face normals by sparse least squares, solved with Ceres @cite CeresSolver . Every edge
-    \f$(i, j)\f$ of a face \f$f\f$ should be orthogonal to its filtered normal \f$n_f\f$ (the
-    energy of @cite Sun2007), and every vertex stays near its input position \f$a_v\f$:
-    \f[\sum_f \sum_{(i,j) \in f} \big(n_f \cdot (x_i - x_j)\big)^2
-       + \sum_v w_n \big((x_v - a_v) \cdot m_v\big)^2 + w_t \big|(x_v - a_v) - ((x_v - a_v) \cdot m_v)\, m_v\big|^2\f]
-    with \f$m_v\f$ the area-weighted mean of the filtered normals around v, lengths in mean edge
-    lengths, \f$w_n\f$ = fitNormalWeight (0.3) and \f$w_t\f$ = fitTangentWeight (1): vertices move
-    freely along their normal, less across it, so that triangles keep their shape. The problem is
-    linear; it is solved by conjugate gradients (CGNR), warm-started from the previous positions.
-    A robust (Cauchy) loss on the edge terms was tried and not kept: it did not lower the error
-    on the evaluation pairs (5.1 to 5.5 degrees with it, 5.1 without). Keeps sharp creases. */
-    TRILATERAL_MESH_SOLVER_CERES = 1
+    filtered face normals by sparse linear least squares. Every edge \f$(i, j)\f$ of a face
+    \f$f\f$ should be orthogonal to its filtered normal \f$n_f\f$ (the energy of @cite Sun2007),
+    and every vertex stays near its input position \f$a_v\f$:
+    \f[\sum_f \sum_{(i,j) \in f} \big(n_f \cdot (x_i - x_j)\big)^2 / \ell_f^2
+       + \sum_v \Big(w_n \big((x_v - a_v) \cdot m_v\big)^2 + w_t \big|(x_v - a_v) - ((x_v - a_v) \cdot m_v)\, m_v\big|^2\Big) / \ell_v^2\f]
+    with \f$m_v\f$ the area-weighted mean of the filtered normals around v, \f$\ell_v\f$ the mean
+    length of the edges at v (\f$\ell_f\f$ the mean over the face's vertices), \f$w_n\f$ =
+    fitNormalWeight and \f$w_t\f$ = fitTangentWeight, both in inverse proportion to the estimated
+    noise variance: vertices of a mesh with light noise stay near their input. The normal
+    equations are solved by conjugate gradients with a 3 x 3 block-Jacobi preconditioner,
+    matrix-free and warm-started from the previous pass. Keeps sharp creases. */
+    TRILATERAL_MESH_SOLVER_LEAST_SQUARES = 1,
+    /** The name of TRILATERAL_MESH_SOLVER_LEAST_SQUARES in earlier versions, which solved the
+    fit with the Ceres solver; kept so that code and stored parameters using it still work. */
+    TRILATERAL_MESH_SOLVER_CERES = TRILATERAL_MESH_SOLVER_LEAST_SQUARES
 };
 
 /** @brief The parameters of the trilateral mesh filter, as derived for one mesh.
@@ -135,6 +135,25 @@ struct CV_EXPORTS_W_SIMPLE TrilateralMeshStatistics
     //! Vertices whose displacement by the filter the final fold-over safeguard shortened or
     //! cancelled (see stages::guardMeshFoldOvers).
     CV_PROP_RW int guardedVertices;
+    //! Passes run: TrilateralMeshParams::iterations, or fewer when the positions had converged.
+    CV_PROP_RW int passes;
+    //! Conjugate-gradient iterations of the least-squares fits, summed over the passes.
+    CV_PROP_RW int solverIterations;
+};
+
+/** @brief Receives the progress of TrilateralMeshFilter::filter (see
+TrilateralMeshFilter::setProgressCallback).
+
+report() is called from the thread that called filter(), after each step: the parameter
+derivation, and the normal filter, vertex update and fold-over step of each pass. @p done is the
+fraction of the work done so far, from 0 to 1, counted in passes of TrilateralMeshParams::iterations
+(it reaches 1 early when the positions converge); @p stage names the step that ended. An exception
+thrown by report() ends the filtering and reaches the caller of filter(). */
+class CV_EXPORTS TrilateralMeshProgress
+{
+public:
+    virtual ~TrilateralMeshProgress() {}
+    virtual void report(double done, const String& stage) = 0;
 };
 
 /** @brief Denoises a triangle mesh with the trilateral filter of @cite Choudhury2003 §4.2.
@@ -315,6 +334,12 @@ public:
     without one). For the closed form, the normalised sum of \f$N_{V,out}\f$ over the face's
     vertices. Empty before the first call or when no iteration ran. */
     CV_WRAP virtual void getFilteredFaceNormals(OutputArray faceNormals) const = 0;
+
+    /** @brief An object told the progress of every later call of filter(); empty (the default) for
+    none. Not part of the stored parameters (read/write) nor available from Python. */
+    virtual void setProgressCallback(const Ptr<TrilateralMeshProgress>& progress) = 0;
+    /** @copybrief setProgressCallback @see setProgressCallback */
+    virtual Ptr<TrilateralMeshProgress> getProgressCallback() const = 0;
 };
 
 /** @brief Creates a TrilateralMeshFilter.
@@ -375,8 +400,8 @@ CV_EXPORTS void trilateralMeshFaceNormals(InputArray vertices, InputArray faces,
 /** @brief The least-squares fit of TRILATERAL_MESH_SOLVER_CERES: positions starting at
 @p vertices whose edges are orthogonal to @p faceNormals (M x 3, zero rows ignored), anchored to
 @p anchor (layout of vertices) with the fitNormalWeight and fitTangentWeight of @p params, lengths
-in units of params.meanEdgeLength (derived from @p anchor when 0). Throws StsNotImplemented in
-builds without Ceres. */
+in units of params.meanEdgeLength (when 0: of the mean length of the edges at each vertex of
+@p anchor), solved to a relative residual of 1e-6 (see TRILATERAL_MESH_SOLVER_LEAST_SQUARES). */
 CV_EXPORTS void fitMeshToFaceNormals(InputArray vertices, InputArray faces, InputArray faceNormals,
                                      InputArray anchor, OutputArray dst, const TrilateralMeshParams& params);
 
@@ -431,6 +456,21 @@ CV_EXPORTS TrilateralMeshParams deriveMeshParams(InputArray vertices, InputArray
                                                  double beta = 0.15, int tuning = TRILATERAL_TUNING_NOISE_AWARE,
                                                  int solver = TRILATERAL_MESH_SOLVER_AUTO,
                                                  const TrilateralMeshParams& overrides = TrilateralMeshParams());
+
+/** @brief The noise of a mesh's vertex positions along its normals, in units of the local edge
+length, as the default parameters are derived from it (TrilateralMeshParams::distanceNoise is
+this times the mean edge length).
+
+A robust estimate that the surface's own curvature does not enter: per vertex v with neighbours
+u (the vertices it shares an edge with), the offset of v from their mean along the area-weighted
+normal, \f$d_v\f$, is compared with the mean of their offsets, \f$r_v = d_v - \bar d_u\f$. A smooth
+surface gives offsets that vary slowly, so \f$r\f$ cancels them; independent noise of deviation
+\f$s\f$ along the normals gives \f$r_v\f$ the deviation \f$s \lVert ((I - A)^2)_v \rVert\f$ (A the
+averaging over neighbours), which is computed per vertex. The estimate is 1.4826 times the median
+of \f$|r_v| / (\lVert ((I - A)^2)_v \rVert\, \ell_v)\f$ over the vertices of no boundary or
+non-manifold edge whose neighbours are such vertices too (\f$\ell_v\f$: the mean length of the
+edges at v); 0 when there is none. */
+CV_EXPORTS double estimateMeshNoise(InputArray vertices, InputArray faces);
 
 } // namespace stages
 

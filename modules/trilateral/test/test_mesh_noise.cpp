@@ -1,0 +1,271 @@
+// This file is part of OpenCV project.
+// It is subject to the license terms in the LICENSE file found in the top-level directory
+// of this distribution and at http://opencv.org/license.html.
+
+// The mesh filter's defaults follow the noise of the mesh: the noise estimate, the parameters
+// derived from it, light noise smoothed lightly (never worse than the input), clean meshes back
+// nearly unchanged, parts at different scales filtered each at its own, and progress reports.
+
+#include "test_precomp.hpp"
+#include "test_mesh_common.hpp"
+
+namespace opencv_test { namespace {
+
+using namespace mesh_test;
+
+//! A fine torus: about 0.1 of its tube radius per edge, 4000 faces.
+Mesh fineTorus() { return makeTorus(50, 40); }
+
+//! Mean move of the vertices from @p a to @p b, in mean edge lengths of @p a.
+double meanMoveInEdges(const Mesh& a, const Mat& b)
+{
+    double s = 0;
+    for (int i = 0; i < a.V.rows; i++)
+        s += cv::norm(rowOf(a.V, i) - rowOf(b, i));
+    return s / (a.V.rows * meanEdge(a));
+}
+
+TEST(TrilateralMeshNoise, estimate_follows_the_noise_and_not_the_curvature)
+{
+    const Mesh torus = fineTorus();
+    // A clean torus: its curvature is no noise.
+    EXPECT_LT(stages::estimateMeshNoise(torus.V, torus.F), 0.01);
+    for (double level : {0.05, 0.1, 0.3})
+    {
+        SCOPED_TRACE(level);
+        const Mesh noisy = addNoise(torus, NOISE_ALONG_NORMALS, level, 3);
+        const double est = stages::estimateMeshNoise(noisy.V, noisy.F);
+        EXPECT_NEAR(est, level, 0.2 * level);
+        // In units of the edge length: the same for a scaled, rotated and shifted copy.
+        const Mesh moved = transformed(noisy, rotation(Vec3d(1, 2, 3), 0.4) * 250.0, Vec3d(1e3, 0, -7));
+        EXPECT_NEAR(stages::estimateMeshNoise(moved.V, moved.F), est, 1e-9 * est);
+    }
+    // Noise in random directions: its component along the normals (1 / sqrt(3) of it).
+    const Mesh random = addNoise(torus, NOISE_RANDOM_DIRECTIONS, 0.3, 4);
+    EXPECT_NEAR(stages::estimateMeshNoise(random.V, random.F), 0.3 / std::sqrt(3.0), 0.04);
+    // A noisy plane, for a mesh whose only feature is its border.
+    const Mesh plane = addNoiseAlongZ(makeGrid(40), 0.2, 5);
+    EXPECT_NEAR(stages::estimateMeshNoise(plane.V, plane.F), 0.2, 0.04);
+    // Nothing to estimate from: no interior vertex.
+    const Mesh tri = makeGrid(2);
+    EXPECT_EQ(stages::estimateMeshNoise(tri.V, tri.F), 0.0);
+}
+
+// The derivation: light noise, light smoothing (narrow ranges, vertices held firmly); heavy
+// noise, wide ranges and loose anchors; the user's values win.
+TEST(TrilateralMeshNoise, parameters_follow_the_noise)
+{
+    const Mesh torus = fineTorus();
+    const Mesh light = addNoise(torus, NOISE_ALONG_NORMALS, 0.05, 6), heavy = addNoise(torus, NOISE_ALONG_NORMALS, 0.4, 6);
+    const TrilateralMeshParams pl = stages::deriveMeshParams(light.V, light.F);
+    const TrilateralMeshParams ph = stages::deriveMeshParams(heavy.V, heavy.F);
+    EXPECT_EQ(pl.solver, (int)TRILATERAL_MESH_SOLVER_LEAST_SQUARES);
+    EXPECT_NEAR(pl.distanceNoise / pl.meanEdgeLength, stages::estimateMeshNoise(light.V, light.F), 1e-12);
+    EXPECT_NEAR(ph.distanceNoise / ph.meanEdgeLength, stages::estimateMeshNoise(heavy.V, heavy.F), 1e-12);
+    // Ranges in proportion to the noise, anchors in inverse proportion to its variance.
+    const double ratio = ph.distanceNoise / ph.meanEdgeLength / (pl.distanceNoise / pl.meanEdgeLength);
+    ASSERT_GT(ratio, 5.0);
+    EXPECT_NEAR(ph.sigmaNormal / pl.sigmaNormal, ratio, 1e-9 * ratio);
+    EXPECT_NEAR(ph.regionThreshold / pl.regionThreshold, ratio, 1e-9 * ratio);
+    EXPECT_NEAR(pl.fitNormalWeight / ph.fitNormalWeight, ratio * ratio, 1e-9 * ratio * ratio);
+    // The user's sigma and overrides replace the derived values; the rest is still derived.
+    TrilateralMeshParams o;
+    o.fitNormalWeight = 0.5;
+    const TrilateralMeshParams q = stages::deriveMeshParams(light.V, light.F, 0.2, 0.15, TRILATERAL_TUNING_NOISE_AWARE,
+                                                            TRILATERAL_MESH_SOLVER_AUTO, o);
+    EXPECT_EQ(q.sigmaSpace, 0.2);
+    EXPECT_EQ(q.fitNormalWeight, 0.5);
+    EXPECT_EQ(q.sigmaNormal, pl.sigmaNormal);
+    // A noise-free mesh: the estimate is 0, the parameters finite.
+    const TrilateralMeshParams pc = stages::deriveMeshParams(torus.V, torus.F);
+    EXPECT_LT(pc.distanceNoise, 0.01 * pc.meanEdgeLength);
+    EXPECT_TRUE(std::isfinite(pc.fitNormalWeight) && pc.fitNormalWeight > pl.fitNormalWeight);
+    EXPECT_GT(pc.sigmaNormal, 0.0);
+}
+
+// Light noise gets light smoothing: the result is better than the input, and filtering the
+// clean mesh changes it by a fraction of a degree.
+TEST(TrilateralMeshNoise, never_worse_than_the_input_on_procedural_meshes)
+{
+    const std::vector<std::pair<const char*, Mesh> > meshes{
+        {"torus", fineTorus()}, {"cube", makeCube(12)}, {"ridge", makeRidge(12, 60)}};
+    for (const auto& c : meshes)
+    {
+        SCOPED_TRACE(c.first);
+        const Mesh& clean = c.second;
+        for (int s : solvers())
+        {
+            SCOPED_TRACE(solverName(s));
+            Mesh out{Mat(), clean.F};
+            trilateralMeshFilter(clean.V, clean.F, out.V, 0, s);
+            EXPECT_LT(meanNormalError(out, clean), 1.0);
+            EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
+            for (NoiseKind kind : {NOISE_ALONG_NORMALS, NOISE_RANDOM_DIRECTIONS, NOISE_IMPULSIVE})
+            {
+                SCOPED_TRACE(kind);
+                const Mesh noisy = addNoise(clean, kind, 0.05, 17 + kind);
+                trilateralMeshFilter(noisy.V, noisy.F, out.V, 0, s);
+                EXPECT_LE(meanNormalError(out, clean), meanNormalError(noisy, clean));
+            }
+        }
+    }
+}
+
+// The same on the evaluation's clean meshes (scanned and CAD shapes), when they are there.
+TEST(TrilateralMeshNoise, never_worse_than_the_input_on_the_evaluation_meshes)
+{
+    const std::string dir = sharedDataDir();
+    if (dir.empty())
+        GTEST_SKIP() << "evaluation data not found (TRILATERAL_SHARED_DIR)";
+    const char* files[] = {"clean/libigl_bunny.off", "clean/npm_bunny_1.0.1.off", "clean/libigl_fandisk.off",
+                           "pairs/gd_Twelve0.5Impulsive/Original.obj"};
+    int tested = 0;
+    for (const char* file : files)
+    {
+        SCOPED_TRACE(file);
+        const Mesh clean = readMeshFile(dir + "/data/mesh/" + file);
+        if (clean.V.empty())
+            continue;
+        tested++;
+        Mesh out{Mat(), clean.F};
+        trilateralMeshFilter(clean.V, clean.F, out.V);
+        EXPECT_LT(meanNormalError(out, clean), 1.0);
+        EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
+        for (NoiseKind kind : {NOISE_ALONG_NORMALS, NOISE_RANDOM_DIRECTIONS, NOISE_IMPULSIVE})
+        {
+            SCOPED_TRACE(kind);
+            const Mesh noisy = addNoise(clean, kind, 0.05, 29 + kind);
+            trilateralMeshFilter(noisy.V, noisy.F, out.V);
+            EXPECT_LE(meanNormalError(out, clean), meanNormalError(noisy, clean));
+        }
+    }
+    if (tested == 0)
+        GTEST_SKIP() << "no clean mesh in " << dir << "/data/mesh";
+}
+
+// Each part of a mesh is filtered at the scale of its own edges: two copies of a noisy torus, one
+// a thousand times the other, give together what each gives alone, with regions of the same size.
+TEST(TrilateralMeshNoise, parts_at_different_scales_are_filtered_each_at_its_own)
+{
+    const Mesh small = addNoise(makeTorus(30, 20), NOISE_ALONG_NORMALS, 0.3, 8);
+    const Mesh large = transformed(small, Matx33d::eye() * 1000.0, Vec3d(1e4, 0, 0));
+    Mesh both;
+    vconcat(small.V, large.V, both.V);
+    Mat shifted = small.F + Scalar::all(small.V.rows);
+    vconcat(small.F, shifted, both.F);
+    Ptr<TrilateralMeshFilter> f = createTrilateralMeshFilter();
+    Mat outSmall, outLarge, outBoth, rSmall, rBoth;
+    f->filter(small.V, small.F, outSmall);
+    f->getRegionSize(rSmall);
+    f->filter(large.V, large.F, outLarge);
+    f->filter(both.V, both.F, outBoth);
+    f->getRegionSize(rBoth);
+    const double edge = meanEdge(small);
+    EXPECT_LT(cv::norm(outBoth.rowRange(0, small.V.rows), outSmall, NORM_INF), 1e-6 * edge);
+    EXPECT_LT(cv::norm(outBoth.rowRange(small.V.rows, both.V.rows), outLarge, NORM_INF), 1e-6 * 1000 * edge);
+    EXPECT_EQ(cv::norm(rBoth.rowRange(0, small.F.rows), rSmall, NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(rBoth.rowRange(small.F.rows, both.F.rows), rSmall, NORM_INF), 0.0);
+    EXPECT_LT(meanNormalError(Mesh{outSmall, small.F}, makeTorus(30, 20)), 0.5 * meanNormalError(small, makeTorus(30, 20)));
+}
+
+//! Records what TrilateralMeshFilter reports.
+struct Recorder : public TrilateralMeshProgress
+{
+    std::vector<double> done;
+    std::vector<String> stages;
+    int throwAt = -1;
+    void report(double d, const String& stage) CV_OVERRIDE
+    {
+        if ((int)done.size() == throwAt)
+            CV_Error(Error::StsError, "stopped by the test");
+        done.push_back(d);
+        stages.push_back(stage);
+    }
+};
+
+TEST(TrilateralMeshNoise, progress_is_reported_in_order_and_reaches_one)
+{
+    const Mesh noisy = addNoise(fineTorus(), NOISE_ALONG_NORMALS, 0.3, 9);
+    for (int s : solvers())
+    {
+        SCOPED_TRACE(solverName(s));
+        Ptr<TrilateralMeshFilter> f = createTrilateralMeshFilter(0, s);
+        Ptr<Recorder> rec = makePtr<Recorder>();
+        f->setProgressCallback(rec);
+        EXPECT_EQ(f->getProgressCallback().get(), rec.get());
+        Mat out, plain;
+        f->filter(noisy.V, noisy.F, out);
+        const int passes = f->getStatistics().passes;
+        ASSERT_GT(passes, 0);
+        // The parameters, two or three steps per pass, and the safeguard.
+        EXPECT_GE((int)rec->done.size(), 2 + 2 * passes);
+        EXPECT_EQ(rec->done.front(), 0.0);
+        EXPECT_EQ(rec->done.back(), 1.0);
+        for (size_t i = 1; i < rec->done.size(); i++)
+        {
+            EXPECT_GE(rec->done[i], rec->done[i - 1]);
+            EXPECT_LE(rec->done[i], 1.0);
+            EXPECT_FALSE(rec->stages[i].empty());
+        }
+        // Reporting changes nothing; without a callback nothing is reported.
+        f->setProgressCallback(Ptr<TrilateralMeshProgress>());
+        f->filter(noisy.V, noisy.F, plain);
+        EXPECT_EQ(cv::norm(out, plain, NORM_INF), 0.0);
+        // An exception from the callback ends the call and reaches the caller.
+        Ptr<Recorder> stopper = makePtr<Recorder>();
+        stopper->throwAt = 2;
+        f->setProgressCallback(stopper);
+        EXPECT_THROW(f->filter(noisy.V, noisy.F, out), cv::Exception);
+        EXPECT_EQ((int)stopper->done.size(), 2);
+    }
+}
+
+// A missing entry keeps the current value, in every Algorithm of the module (as OpenCV's own
+// do); a present one replaces it through the setter.
+TEST(TrilateralMeshNoise, read_keeps_the_current_value_of_a_missing_entry)
+{
+    auto storage = [](const std::string& body) {
+        return FileStorage("%YAML:1.0\n---\n" + body, FileStorage::READ | FileStorage::MEMORY);
+    };
+    {
+        Ptr<TrilateralMeshFilter> f = createTrilateralMeshFilter(0.25, TRILATERAL_MESH_SOLVER_CLOSED_FORM, 3);
+        f->setSigmaDistance(0.01);
+        FileStorage fs = storage("name: \"trilateral.TrilateralMeshFilter\"\nbeta: 0.2\n");
+        f->read(fs.root());
+        EXPECT_EQ(f->getBeta(), 0.2);
+        EXPECT_EQ(f->getSigmaSpace(), 0.25);
+        EXPECT_EQ(f->getIterations(), 3);
+        EXPECT_EQ(f->getSolver(), (int)TRILATERAL_MESH_SOLVER_CLOSED_FORM);
+        EXPECT_EQ(f->getSigmaDistance(), 0.01);
+        // The earlier name of the least-squares solver is still read.
+        FileStorage old = storage("name: \"trilateral.TrilateralMeshFilter\"\nsolver: 1\n");
+        f->read(old.root());
+        EXPECT_EQ(f->getSolver(), (int)TRILATERAL_MESH_SOLVER_CERES);
+        EXPECT_EQ(f->getSolver(), (int)TRILATERAL_MESH_SOLVER_LEAST_SQUARES);
+        FileStorage other = storage("name: \"trilateral.TrilateralFilter\"\n");
+        EXPECT_THROW(f->read(other.root()), cv::Exception);
+    }
+    {
+        Ptr<TrilateralFilter> f = createTrilateralFilter(5.0, 0.18, TRILATERAL_TUNING_PAPER);
+        f->setMaxRegionLevel(2);
+        f->setSigmaRange(0.5);
+        FileStorage fs = storage("name: \"trilateral.TrilateralFilter\"\nsigmaSpace: 3.0\n");
+        f->read(fs.root());
+        EXPECT_EQ(f->getSigmaSpace(), 3.0);
+        EXPECT_EQ(f->getBeta(), 0.18);
+        EXPECT_EQ(f->getTuning(), (int)TRILATERAL_TUNING_PAPER);
+        EXPECT_EQ(f->getMaxRegionLevel(), 2);
+        EXPECT_EQ(f->getSigmaRange(), 0.5);
+    }
+    {
+        Ptr<TonemapTrilateral> t = createTonemapTrilateral(2.0f);
+        t->setSigmaRange(0.3f);
+        FileStorage fs = storage("name: \"trilateral.TonemapTrilateral\"\ncontrast: 3.0\n");
+        t->read(fs.root());
+        EXPECT_EQ(t->getContrast(), 3.0f);
+        EXPECT_EQ(t->getGamma(), 2.0f);
+        EXPECT_EQ(t->getSigmaRange(), 0.3f);
+    }
+}
+
+}} // namespace opencv_test::<anonymous>
