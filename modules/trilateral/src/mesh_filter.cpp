@@ -49,6 +49,7 @@ void checkOverrides(const TrilateralMeshParams& o)
     checkNonNegative(o.sigmaDistance, "sigmaDistance");
     checkNonNegative(o.fitNormalWeight, "fitNormalWeight");
     checkNonNegative(o.fitTangentWeight, "fitTangentWeight");
+    checkNonNegative(o.fitMembraneWeight, "fitMembraneWeight");
 }
 
 //! A mesh read from the arguments, with its topology and the geometry of its input positions.
@@ -164,7 +165,7 @@ TrilateralMeshParams deriveForMesh(const Input& in, const std::vector<Vec3d>& N,
     vertexEdgeLengths(t, in.X, edge);
     MeshMeasures m;
     m.meanEdge = meanEdgeLength(t, in.geom, in.X);
-    const double sigma = s.sigmaSpace > 0 ? s.sigmaSpace : kSigmaSpacePerEdge * m.meanEdge;
+    const double sigma = s.sigmaSpace > 0 ? s.sigmaSpace : sigmaPerEdge(solver) * m.meanEdge;
     localScales(t, edge, sigma, m.meanEdge, s.sigmaSpace == 0, atVertex, atFace);
     m.spread = sigma > 0 ? normalSpread(t, in.X, N, atVertex) : 0.0;
     m.noise = positionNoise(t, in.X, N, edge);
@@ -183,7 +184,8 @@ public:
     void step(int pass, double partOfPass, const char* stage)
     {
         if (p_)
-            p_->report(std::min(1.0, (pass + partOfPass) / passes_), stage);
+            p_->report(std::min(1.0, (pass + partOfPass) / passes_),
+                       partOfPass > 0 ? format("pass %d of at most %d: %s", pass + 1, passes_, stage) : String(stage));
     }
     void done(const char* stage)
     {
@@ -296,7 +298,7 @@ void runPasses(const Input& in, const TrilateralMeshParams& p0, const Settings& 
     fit.tangentWeight = p0.fitTangentWeight;
     fit.scale = edge;
     fit.tolerance = kFitTolerance;
-    fit.membraneWeight = leastSquares && noiseAware ? kMembraneWeight : 0.0;
+    fit.membraneWeight = p0.fitMembraneWeight;
     TrilateralMeshParams p = p0;
     std::vector<Vec3d> Xnext;
     for (int pass = 0; p.sigmaSpace > 0 && pass < p.iterations; pass++)
@@ -455,6 +457,8 @@ public:
     void setFitNormalWeight(double v) CV_OVERRIDE { checkNonNegative(v, "fitNormalWeight"); s_.overrides.fitNormalWeight = v; }
     double getFitTangentWeight() const CV_OVERRIDE { return s_.overrides.fitTangentWeight; }
     void setFitTangentWeight(double v) CV_OVERRIDE { checkNonNegative(v, "fitTangentWeight"); s_.overrides.fitTangentWeight = v; }
+    double getFitMembraneWeight() const CV_OVERRIDE { return s_.overrides.fitMembraneWeight; }
+    void setFitMembraneWeight(double v) CV_OVERRIDE { checkNonNegative(v, "fitMembraneWeight"); s_.overrides.fitMembraneWeight = v; }
 
     TrilateralMeshParams getUsedParams() const CV_OVERRIDE { return used_; }
     TrilateralMeshStatistics getStatistics() const CV_OVERRIDE { return stats_; }
@@ -477,7 +481,8 @@ public:
            << "sigmaNormalRange" << s_.overrides.sigmaNormalRange
            << "sigmaDistance" << s_.overrides.sigmaDistance
            << "fitNormalWeight" << s_.overrides.fitNormalWeight
-           << "fitTangentWeight" << s_.overrides.fitTangentWeight;
+           << "fitTangentWeight" << s_.overrides.fitTangentWeight
+           << "fitMembraneWeight" << s_.overrides.fitMembraneWeight;
     }
 
     void read(const FileNode& fn) CV_OVERRIDE
@@ -494,6 +499,7 @@ public:
         impl::readParam(fn, "sigmaDistance", this, &TrilateralMeshFilter::setSigmaDistance);
         impl::readParam(fn, "fitNormalWeight", this, &TrilateralMeshFilter::setFitNormalWeight);
         impl::readParam(fn, "fitTangentWeight", this, &TrilateralMeshFilter::setFitTangentWeight);
+        impl::readParam(fn, "fitMembraneWeight", this, &TrilateralMeshFilter::setFitMembraneWeight);
     }
 
     String getDefaultName() const CV_OVERRIDE { return "trilateral.TrilateralMeshFilter"; }
@@ -630,6 +636,7 @@ void fitMeshToFaceNormals(InputArray vertices, InputArray faces, InputArray face
 {
     checkNonNegative(params.fitNormalWeight, "params.fitNormalWeight", false);
     checkNonNegative(params.fitTangentWeight, "params.fitTangentWeight", false);
+    checkNonNegative(params.fitMembraneWeight, "params.fitMembraneWeight", false);
     checkNonNegative(params.meanEdgeLength, "params.meanEdgeLength");
     Input in;
     loadMesh(vertices, faces, in);
@@ -653,6 +660,8 @@ void fitMeshToFaceNormals(InputArray vertices, InputArray faces, InputArray face
     FitSettings fs;
     fs.normalWeight = params.fitNormalWeight;
     fs.tangentWeight = params.fitTangentWeight;
+    fs.membraneWeight = params.fitMembraneWeight;
+    fs.tolerance = kFitTolerance;
     if (params.meanEdgeLength > 0)
         fs.scale.assign(in.X.size(), params.meanEdgeLength);
     else

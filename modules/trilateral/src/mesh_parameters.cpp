@@ -14,7 +14,7 @@ namespace trilateral {
 TrilateralMeshParams::TrilateralMeshParams()
     : sigmaSpace(0), windowRadius(0), sigmaNormal(0), regionThreshold(0), sigmaNormalRange(0),
       sigmaDistance(0), iterations(0), solver(TRILATERAL_MESH_SOLVER_AUTO), fitNormalWeight(0),
-      fitTangentWeight(0), meanEdgeLength(0), normalSpread(0), normalNoise(0), distanceNoise(0)
+      fitTangentWeight(0), fitMembraneWeight(0), meanEdgeLength(0), normalSpread(0), normalNoise(0), distanceNoise(0)
 {
 }
 
@@ -191,12 +191,14 @@ void setRanges(TrilateralMeshParams& p, double beta, int tuning, double noise, c
     // spacing (the mean edge), as sigma_s = sigma_s_theta equates the two for images at one sample
     // per pixel. Noise-aware: the ranges follow the normal noise the position noise causes, so
     // that differences of normals up to it are averaged and larger ones kept.
-    const double theta = noiseAware ? kRangePerNormalNoise * kNormalNoisePerNoise * noise : beta * p.normalSpread;
+    const double perNoise = p.solver == TRILATERAL_MESH_SOLVER_CLOSED_FORM ? kClosedFormRangePerNormalNoise
+                                                                           : kRangePerNormalNoise;
+    const double theta = noiseAware ? perNoise * kNormalNoisePerNoise * noise : beta * p.normalSpread;
     p.sigmaNormal = o.sigmaNormal > 0 ? o.sigmaNormal : theta;
     p.regionThreshold = o.regionThreshold > 0 ? o.regionThreshold : theta;
     p.sigmaNormalRange = o.sigmaNormalRange > 0 ? o.sigmaNormalRange : theta;
     p.sigmaDistance = o.sigmaDistance > 0 ? o.sigmaDistance
-                    : noiseAware ? kRangePerNormalNoise * noise * p.meanEdgeLength : theta * p.meanEdgeLength;
+                    : noiseAware ? perNoise * noise * p.meanEdgeLength : theta * p.meanEdgeLength;
 }
 
 TrilateralMeshParams deriveParams(const MeshMeasures& m, double sigmaSpace, double beta, int tuning, int solver,
@@ -205,7 +207,7 @@ TrilateralMeshParams deriveParams(const MeshMeasures& m, double sigmaSpace, doub
     TrilateralMeshParams p;
     p.solver = solver;
     p.meanEdgeLength = m.meanEdge;
-    p.sigmaSpace = sigmaSpace > 0 ? sigmaSpace : kSigmaSpacePerEdge * m.meanEdge;
+    p.sigmaSpace = sigmaSpace > 0 ? sigmaSpace : sigmaPerEdge(solver) * m.meanEdge;
     p.windowRadius = kWindowPerSigma * p.sigmaSpace;
     p.normalSpread = m.spread;
     const bool noiseAware = tuning == TRILATERAL_TUNING_NOISE_AWARE;
@@ -225,6 +227,8 @@ TrilateralMeshParams deriveParams(const MeshMeasures& m, double sigmaSpace, doub
     const double trustAcross = noiseAware ? (kReferenceNoise / across) * (kReferenceNoise / across) : 1.0;
     p.fitNormalWeight = o.fitNormalWeight > 0 ? o.fitNormalWeight : kFitNormalWeight * trust;
     p.fitTangentWeight = o.fitTangentWeight > 0 ? o.fitTangentWeight : kFitTangentWeight * trustAcross;
+    p.fitMembraneWeight = o.fitMembraneWeight > 0 ? o.fitMembraneWeight
+                        : noiseAware && leastSquares ? kMembraneWeight : 0.0;
     return p;
 }
 

@@ -140,10 +140,12 @@ double tangentNoise(const Topology& t, const std::vector<Vec3d>& X, const std::v
 
 // The constants of the derivation (see TrilateralMeshParams). They were chosen on the "tune" half
 // of the meshes of scripts/eval_mesh.py; kNormalNoisePerNoise is a calibration on a noisy plane.
-const double kSigmaSpacePerEdge = 1.0;      //!< sigmaSpace in local edge lengths
+const double kSigmaSpacePerEdge = 1.0;      //!< sigmaSpace in local edge lengths (least squares)
+const double kClosedFormSigmaPerEdge = 1.5; //!< the same for the closed form
 const double kWindowPerSigma = 2.0;         //!< window radius in sigmas
 const double kNormalNoisePerNoise = 1.5;    //!< median |n_f - n_g| of adjacent faces per unit of noise (in edges)
 const double kRangePerNormalNoise = 2.0;    //!< the first pass's ranges in units of that normal noise
+const double kClosedFormRangePerNormalNoise = 1.0;  //!< the closed form's ranges, likewise
 const double kNoiseFloor = 0.01;            //!< the least noise assumed, in edges
 const double kReferenceNoise = 0.3;         //!< the noise at which the fit weights are kFit*Weight
 const double kFitNormalWeight = 0.3;
@@ -152,6 +154,12 @@ const double kMembraneWeight = 4.0;         //!< weight of the tangential membra
 const int kLeastSquaresPasses = 4, kClosedFormPasses = 2;
 const double kConvergence = 1e-3;           //!< a pass moving no vertex by more edges than this ends the passes
 const double kFitTolerance = 1e-3;          //!< relative (preconditioned) residual of the fit
+
+//! The derived sigmaSpace in local edge lengths for a pipeline.
+inline double sigmaPerEdge(int solver)
+{
+    return solver == TRILATERAL_MESH_SOLVER_CLOSED_FORM ? kClosedFormSigmaPerEdge : kSigmaSpacePerEdge;
+}
 
 //! What the derivation of the parameters reads from a mesh.
 struct MeshMeasures

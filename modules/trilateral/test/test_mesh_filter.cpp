@@ -27,9 +27,10 @@ TEST(TrilateralMesh, noisy_plane_becomes_flat)
         SCOPED_TRACE(solverName(s));
         Mesh out{Mat(), noisy.F};
         trilateralMeshFilter(noisy.V, noisy.F, out.V, 0, s);
-        // Flat: face normals within a few degrees of the plane's (28 degrees before); the largest
-        // height deviation, which long-wavelength noise dominates, less than half the input's.
-        EXPECT_LT(meanNormalAngleTo(out, Vec3d(0, 0, 1)), s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? 2.5 : 3.0);
+        // Flat: face normals within a tenth of the input's angle of the plane's (28 degrees
+        // before); the largest height deviation, which long-wavelength noise dominates, less than
+        // half the input's.
+        EXPECT_LT(meanNormalAngleTo(out, Vec3d(0, 0, 1)), 0.1 * noisyErr);
         EXPECT_LT(maxAbsDeviationFromMeanZ(out), 0.5 * maxAbsDeviationFromMeanZ(noisy));
         // No shrinkage: the extent in the plane stays within 1 % of the input's.
         EXPECT_GT(extent(out, 0), 0.99 * extent(noisy, 0));
@@ -38,7 +39,7 @@ TEST(TrilateralMesh, noisy_plane_becomes_flat)
 }
 
 // A noisy cube: its sides become flat while the 90-degree edges between them stay sharp with the
-// Ceres pipeline. The closed form's single plane per vertex cuts the creases (documented).
+// least-squares pipeline. The closed form's single plane per vertex cuts the creases (documented).
 TEST(TrilateralMesh, noisy_cube_keeps_edges_and_flattens_sides)
 {
     const Mesh clean = makeCube(12);
@@ -58,7 +59,7 @@ TEST(TrilateralMesh, noisy_cube_keeps_edges_and_flattens_sides)
             // Dihedral angles: near 0 within the sides, near 90 degrees across the cube's edges.
             EXPECT_LT(after.flatMean, 1.5);
             EXPECT_LT(std::abs(after.sharpMean - 90.0), 3.0);
-            EXPECT_LT(meanNormalError(out, clean), 2.0);
+            EXPECT_LT(meanNormalError(out, clean), 0.15 * noisyError);
         }
         else
         {
@@ -69,8 +70,8 @@ TEST(TrilateralMesh, noisy_cube_keeps_edges_and_flattens_sides)
     }
 }
 
-// §3.3's rules alone (no noise floors) keep most of the noise of a noisy plane, whose averaged
-// normals hardly spread: the floors are what makes the default smooth.
+// §3.3's rules alone keep most of the noise of a noisy plane, whose averaged normals hardly
+// spread: the ranges from the noise estimate are what makes the default smooth.
 TEST(TrilateralMesh, paper_tuning_keeps_noise_that_noise_aware_removes)
 {
     const Mesh noisy = addNoiseAlongZ(makeGrid(30), 0.3, 7);
@@ -85,43 +86,62 @@ TEST(TrilateralMesh, paper_tuning_keeps_noise_that_noise_aware_removes)
         f->setTuning(TRILATERAL_TUNING_NOISE_AWARE);
         f->filter(noisy.V, noisy.F, aware.V);
         const TrilateralMeshParams pa = f->getUsedParams();
-        // §3.3: R = sigma_s = sigma_s_theta = beta * spread, sigma_V = sigma_s_theta * edge.
+        // §3.3: R = sigma_s = sigma_s_theta = beta * spread, sigma_V = sigma_s_theta * edge;
+        // constant fit weights.
         EXPECT_NEAR(pp.sigmaNormal, 0.15 * pp.normalSpread, 1e-12);
         EXPECT_EQ(pp.regionThreshold, pp.sigmaNormal);
         EXPECT_EQ(pp.sigmaNormalRange, pp.sigmaNormal);
         EXPECT_NEAR(pp.sigmaDistance, pp.sigmaNormal * pp.meanEdgeLength, 1e-12);
         EXPECT_EQ(pp.normalNoise, 0.0);
-        EXPECT_LT(pp.normalSpread, 1.0);
-        // The floors: twice the noise estimates.
-        EXPECT_NEAR(pa.sigmaNormal, 2 * pa.normalNoise, 1e-12);
-        EXPECT_NEAR(pa.sigmaDistance, 2 * pa.distanceNoise, 1e-12);
+        EXPECT_EQ(pp.fitNormalWeight, 0.3);
+        EXPECT_LT(pp.normalSpread, 1.5);   // a closed surface: about 2
+        // Noise-aware: the ranges are twice (the closed form: once) the normal noise that the
+        // estimated position noise causes (1.5 times it, in edge lengths), and the distance range
+        // as many times that noise.
+        const double nu = pa.distanceNoise / pa.meanEdgeLength, k = s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? 2 : 1;
+        EXPECT_NEAR(nu, 0.3 / meanEdge(noisy), 0.05);
+        EXPECT_NEAR(pa.normalNoise, 1.5 * nu, 1e-12);
+        EXPECT_NEAR(pa.sigmaNormal, k * pa.normalNoise, 1e-12);
+        EXPECT_NEAR(pa.sigmaDistance, k * pa.distanceNoise, 1e-12);
+        EXPECT_NEAR(pa.fitNormalWeight, 0.3 * (0.3 / nu) * (0.3 / nu), 1e-9);
         EXPECT_LT(meanNormalAngleTo(aware, Vec3d(0, 0, 1)), 0.5 * meanNormalAngleTo(paper, Vec3d(0, 0, 1)));
     }
 }
 
-// On a closed surface the averaged normals point every way: the spread is about 2 and the
-// floors stay inactive without noise.
+// On a closed surface the averaged normals point every way: the spread is about 2. A clean cube
+// has no noise: most of its vertices are more than two edges from its edges, where the second
+// differences vanish, and the ranges and weights are those of the least noise assumed (0.01 edge
+// lengths).
 TEST(TrilateralMesh, derived_parameters_of_a_clean_cube)
 {
-    const Mesh cube = makeCube(10);
+    const Mesh cube = makeCube(30);
     const TrilateralMeshParams p = stages::deriveMeshParams(cube.V, cube.F);
     EXPECT_NEAR(p.meanEdgeLength, meanEdge(cube), 1e-12);
-    EXPECT_NEAR(p.sigmaSpace, 1.5 * p.meanEdgeLength, 1e-12);
+    EXPECT_NEAR(p.sigmaSpace, p.meanEdgeLength, 1e-12);
     EXPECT_NEAR(p.windowRadius, 2 * p.sigmaSpace, 1e-12);
     EXPECT_NEAR(p.normalSpread, 2.0, 0.05);
-    EXPECT_NEAR(p.sigmaNormal, 0.15 * p.normalSpread, 1e-12);
-    EXPECT_EQ(p.normalNoise, 0.0);
+    EXPECT_LT(p.distanceNoise, 1e-9 * p.meanEdgeLength);
+    EXPECT_NEAR(p.sigmaNormal, 2 * 1.5 * 0.01, 1e-12);
     EXPECT_EQ(p.regionThreshold, p.sigmaNormal);
-    EXPECT_EQ(p.iterations, p.solver == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? 8 : 2);
-    // An explicit sigma and overrides.
+    EXPECT_NEAR(p.fitNormalWeight, 0.3 * 30 * 30, 1e-9);
+    EXPECT_EQ(p.fitMembraneWeight, 4.0);
+    EXPECT_EQ(p.solver, (int)TRILATERAL_MESH_SOLVER_LEAST_SQUARES);
+    EXPECT_EQ(p.iterations, 4);
+    // A cube of 10 squares a side has two thirds of its vertices within two edges of an edge:
+    // they raise the estimate.
+    const Mesh small = makeCube(10);
+    EXPECT_LT(stages::deriveMeshParams(small.V, small.F).distanceNoise / meanEdge(small), 0.15);
+    // An explicit sigma and overrides; the paper's tuning.
     TrilateralMeshParams o;
     o.regionThreshold = 0.123;
-    const TrilateralMeshParams q = stages::deriveMeshParams(cube.V, cube.F, 0.5, 0.1, TRILATERAL_TUNING_NOISE_AWARE,
+    const TrilateralMeshParams q = stages::deriveMeshParams(small.V, small.F, 0.5, 0.1, TRILATERAL_TUNING_PAPER,
                                                             TRILATERAL_MESH_SOLVER_CLOSED_FORM, o);
     EXPECT_EQ(q.sigmaSpace, 0.5);
     EXPECT_EQ(q.regionThreshold, 0.123);
     EXPECT_NEAR(q.sigmaNormal, 0.1 * q.normalSpread, 1e-12);
-    EXPECT_EQ(q.solver, TRILATERAL_MESH_SOLVER_CLOSED_FORM);
+    EXPECT_EQ(q.solver, (int)TRILATERAL_MESH_SOLVER_CLOSED_FORM);
+    EXPECT_EQ(q.iterations, 2);
+    EXPECT_EQ(q.fitMembraneWeight, 0.0);
 }
 
 TEST(TrilateralMesh, identical_results_for_1_and_N_threads)

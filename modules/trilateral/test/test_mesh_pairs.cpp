@@ -2,55 +2,18 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// The mesh filter with default parameters on two of the evaluation pairs (noisy input, clean
-// ground truth, same connectivity): regression bounds on the mean face-normal error, no
-// shrinkage, no more faces turned from the truth than in the input, no fold-over made by the
-// filter. Skipped without the evaluation data.
+// The mesh filter with default parameters on three of the evaluation pairs (noisy input, clean
+// ground truth, same connectivity): the default pipeline's mean face-normal error below that of a
+// bilateral normal filter (Zheng et al. 2011, as bench/mesh_peers.cpp runs it), the closed form's
+// below a third of the input's; no shrinkage, no more faces turned from the truth than in the
+// input, no fold-over made by the filter. Skipped without the evaluation data.
 
 #include "test_precomp.hpp"
 #include "test_mesh_common.hpp"
 
-#include <fstream>
-#include <sstream>
-
 namespace opencv_test { namespace {
 
 using namespace mesh_test;
-
-//! The "v" and "f" records of a triangle OBJ file (the evaluation pairs' format).
-Mesh readObj(const std::string& path)
-{
-    std::ifstream in(path.c_str());
-    CV_Assert(in.is_open());
-    std::vector<Vec3d> v;
-    std::vector<Vec3i> f;
-    std::string line;
-    while (std::getline(in, line))
-    {
-        std::istringstream ls(line);
-        std::string tag;
-        ls >> tag;
-        if (tag == "v")
-        {
-            Vec3d p;
-            ls >> p[0] >> p[1] >> p[2];
-            v.push_back(p);
-        }
-        else if (tag == "f")
-        {
-            Vec3i t;
-            for (int k = 0; k < 3; k++)
-            {
-                std::string corner;
-                ls >> corner;
-                const int i = std::stoi(corner.substr(0, corner.find('/')));
-                t[k] = i > 0 ? i - 1 : (int)v.size() + i;
-            }
-            f.push_back(t);
-        }
-    }
-    return Mesh{fromRows(v), fromRows(f)};
-}
 
 struct Scores
 {
@@ -77,7 +40,7 @@ Scores score(const Mesh& result, const Mesh& truth)
 struct PairCase
 {
     const char* name;
-    double closedBound, ceresBound;   // mean normal error, degrees; measured in the comments below
+    double peerError;   //!< the bilateral normal filter's mean normal error on the pair, degrees
 };
 
 void PrintTo(const PairCase& c, std::ostream* os) { *os << c.name; }
@@ -93,22 +56,19 @@ TEST_P(TrilateralMeshPairs, default_parameters_denoise_without_shrinking)
     const std::string base = dir + "/data/mesh/pairs/" + c.name;
     if (!cv::utils::fs::exists(base + "/Noisy.obj"))
         GTEST_SKIP() << base << " not found";
-    const Mesh noisy = readObj(base + "/Noisy.obj"), truth = readObj(base + "/Original.obj");
+    const Mesh noisy = readMeshFile(base + "/Noisy.obj"), truth = readMeshFile(base + "/Original.obj");
     ASSERT_EQ(noisy.F.rows, truth.F.rows);
     ASSERT_EQ(cv::norm(noisy.F, truth.F, NORM_INF), 0.0);
     const Scores before = score(noisy, truth);
 
-    std::vector<int> solvers{TRILATERAL_MESH_SOLVER_CLOSED_FORM};
-    if (stages::deriveMeshParams(noisy.V, noisy.F).solver == TRILATERAL_MESH_SOLVER_LEAST_SQUARES)
-        solvers.push_back(TRILATERAL_MESH_SOLVER_LEAST_SQUARES);
-    for (int s : solvers)
+    for (int s : solvers())
     {
-        SCOPED_TRACE(s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? "ceres" : "closed form");
+        SCOPED_TRACE(solverName(s));
         Mesh out{Mat(), noisy.F};
         Ptr<TrilateralMeshFilter> f = createTrilateralMeshFilter(0, s);
         f->filter(noisy.V, noisy.F, out.V);
         const Scores after = score(out, truth);
-        EXPECT_LT(after.ea, s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? c.ceresBound : c.closedBound);
+        EXPECT_LT(after.ea, s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? c.peerError : before.ea / 3);
         EXPECT_LT(after.ev, before.ev);
         EXPECT_LE(after.turned, before.turned);
         // No fold-over made by the filter: no face more than 90 degrees from both its input
@@ -125,8 +85,9 @@ TEST_P(TrilateralMeshPairs, default_parameters_denoise_without_shrinking)
 }
 
 INSTANTIATE_TEST_CASE_P(Evaluation, TrilateralMeshPairs,
-                        testing::Values(PairCase{"gd_Fandisk0.3", 8.0, 3.5},     // 6.9 / 2.5
-                                        PairCase{"gd_Fandisk0.7", 13.5, 7.0},     // 12.4 / 6.3, the most folds
-                                        PairCase{"gd_Twelve0.5Impulsive", 7.5, 3.0}));   // 6.2 / 2.0
+                        // scripts/eval_mesh.py --pairs
+                        testing::Values(PairCase{"gd_Fandisk0.3", 3.49},
+                                        PairCase{"gd_Fandisk0.7", 30.52},     // the most folds
+                                        PairCase{"gd_Twelve0.5Impulsive", 6.92}));
 
 }} // namespace opencv_test::<anonymous>

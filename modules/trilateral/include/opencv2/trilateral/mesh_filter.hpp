@@ -96,6 +96,9 @@ struct CV_EXPORTS_W_SIMPLE TrilateralMeshParams
     CV_PROP_RW double fitNormalWeight;
     //! Ceres fit: weight of a vertex's motion across its normal.
     CV_PROP_RW double fitTangentWeight;
+    //! Least-squares fit: weight of the membrane term, which evens the vertices out along the
+    //! surface (see TRILATERAL_MESH_SOLVER_LEAST_SQUARES); 0 with TRILATERAL_TUNING_PAPER.
+    CV_PROP_RW double fitMembraneWeight;
     //! \f$\ell\f$: mean edge length of the input.
     CV_PROP_RW double meanEdgeLength;
     //! The spread of averaged normals of Eq. 11 (see above).
@@ -320,6 +323,10 @@ public:
     CV_WRAP virtual double getFitTangentWeight() const = 0;
     /** @copybrief getFitTangentWeight @see getFitTangentWeight */
     CV_WRAP virtual void setFitTangentWeight(double weight) = 0;
+    /** @brief Override of TrilateralMeshParams::fitMembraneWeight; 0 derives it (default). */
+    CV_WRAP virtual double getFitMembraneWeight() const = 0;
+    /** @copybrief getFitMembraneWeight @see getFitMembraneWeight */
+    CV_WRAP virtual void setFitMembraneWeight(double weight) = 0;
 
     /** @brief Parameters of the first iteration of the last call; all zero before the first call. */
     CV_WRAP virtual TrilateralMeshParams getUsedParams() const = 0;
@@ -401,7 +408,8 @@ CV_EXPORTS void trilateralMeshFaceNormals(InputArray vertices, InputArray faces,
 @p vertices whose edges are orthogonal to @p faceNormals (M x 3, zero rows ignored), anchored to
 @p anchor (layout of vertices) with the fitNormalWeight and fitTangentWeight of @p params, lengths
 in units of params.meanEdgeLength (when 0: of the mean length of the edges at each vertex of
-@p anchor), solved to a relative residual of 1e-6 (see TRILATERAL_MESH_SOLVER_LEAST_SQUARES). */
+@p anchor), with the fitMembraneWeight of @p params, solved as in the filter (see
+TRILATERAL_MESH_SOLVER_LEAST_SQUARES). */
 CV_EXPORTS void fitMeshToFaceNormals(InputArray vertices, InputArray faces, InputArray faceNormals,
                                      InputArray anchor, OutputArray dst, const TrilateralMeshParams& params);
 

@@ -95,6 +95,24 @@ class trilateral_mesh_test(NewOpenCVTests):
         dst, _ = f.filter(noisy, faces)
         np.testing.assert_array_equal(dst, noisy)
 
+    def test_default_pipeline(self):
+        _, noisy, faces = noisy_plane()
+        least_squares = cv.trilateral.TRILATERAL_MESH_SOLVER_LEAST_SQUARES
+        # The earlier name of the least-squares pipeline is still there, and it is the default.
+        self.assertEqual(cv.trilateral.TRILATERAL_MESH_SOLVER_CERES, least_squares)
+        f = cv.trilateral.createTrilateralMeshFilter()
+        f.filter(noisy, faces)
+        p = f.getUsedParams()
+        self.assertEqual(p.solver, least_squares)
+        self.assertAlmostEqual(p.sigmaSpace, p.meanEdgeLength, places=12)
+        # The noise estimate behind the defaults: the plane's noise, 0.3 (its grid spacing is 1).
+        self.assertAlmostEqual(p.distanceNoise, 0.3, delta=0.05)
+        self.assertGreater(p.fitMembraneWeight, 0.0)
+        s = f.getStatistics()
+        self.assertGreaterEqual(s.passes, 1)
+        self.assertLessEqual(s.passes, p.iterations)
+        self.assertGreater(s.solverIterations, 0)
+
     def test_read_write(self):
         f = cv.trilateral.createTrilateralMeshFilter(0.5, cv.trilateral.TRILATERAL_MESH_SOLVER_CLOSED_FORM, 3)
         f.setRegionThreshold(0.25)
