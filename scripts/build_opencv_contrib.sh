@@ -115,7 +115,8 @@ rm -f "$perf_xml" "$perf_xml.tonemap" "$perf_xml.mesh"
 # OpenCV's Reinhard; the baseline takes seconds per run, so three samples.
 "$build/bin/opencv_perf_trilateral" --perf_threads="$perf_threads" --perf_force_samples=3 \
     --gtest_filter='*Tonemap1MP*' --gtest_output="xml:$perf_xml.tonemap"
-# Mesh denoising of a noisy torus (20k and 100k triangles), closed form and Ceres.
+# Mesh denoising of a noisy torus (20k, 100k and 500k triangles), closed form and least squares,
+# and of a mesh of two parts at scales a thousand times apart.
 "$build/bin/opencv_perf_trilateral" --perf_threads="$perf_threads" --perf_force_samples=3 \
     --gtest_filter='*TrilateralMesh*' --gtest_output="xml:$perf_xml.mesh"
 # The figures to quote: ratios of medians measured in this one process.

@@ -138,14 +138,15 @@ class Runner:
         return {"ea": r["normal_angle_mean_deg"], "ev": r["vertex_dist_mean_bbox"],
                 "ev_edge": r["vertex_dist_mean_edge"]}
 
-    def run(self, method, name, noisy_path, truth):
-        """Runs a method on a noisy file and scores it against truth = (V, F); cached."""
+    def run(self, method, name, noisy_path, truth, need_output=False):
+        """Runs a method on a noisy file and scores it against truth = (V, F); cached (run again
+        when need_output and the output file is gone)."""
         k = self.key(method, name)
-        if k in self.cache:
-            return self.cache[k]
         out_dir = os.path.join(self.args.work, "out", method)
-        os.makedirs(out_dir, exist_ok=True)
         out = os.path.join(out_dir, name + ".off")
+        if k in self.cache and (not need_output or os.path.exists(out)):
+            return self.cache[k]
+        os.makedirs(out_dir, exist_ok=True)
         cmd = [self.bin, method, noisy_path, out, "--threads=%d" % self.args.threads]
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode != 0:
@@ -319,7 +320,7 @@ def scan_report(args, mm, runner):
     out.append("| method | ms | faces turned > 90 degrees from the input | mean / max move (mean edges) | Ea to the input |")
     out.append("|---|---:|---:|---:|---:|")
     for m in args.methods:
-        s = runner.run(m, "scan_angel", path, (V, F))
+        s = runner.run(m, "scan_angel", path, (V, F), need_output=True)
         Vo, _ = mm.read_mesh(os.path.join(args.work, "out", m, "scan_angel.off"))
         n_in, _ = mm.face_normals(V, F)
         n_out, _ = mm.face_normals(Vo, F)

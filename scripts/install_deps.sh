@@ -9,7 +9,7 @@ packages=(
     # toolchain
     build-essential cmake ninja-build ccache pkg-config dpkg-dev
     # the standalone build, its tests and the samples
-    libopencv-dev libopencv-contrib-dev libgtest-dev libceres-dev libopenmesh-dev
+    libopencv-dev libopencv-contrib-dev libgtest-dev libopenmesh-dev
     # the build inside OpenCV: cv2 for Debian's python3, and the image codecs the tests read
     python3 python3-dev python3-numpy zlib1g-dev libpng-dev libjpeg-dev libopenexr-dev
     # the evaluation tools in ../shared/tools run on Debian's python3 with numpy and cv2

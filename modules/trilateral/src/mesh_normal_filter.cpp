@@ -66,6 +66,16 @@ void filterFaceNormals(const Topology& t, const FaceGeometry& g, const Trilatera
     const double ks = impl::negInvTwoSigma2(p.sigmaNormal, 1);
     const double kn = impl::negInvTwoSigma2(p.sigmaNormalRange, 1);
     const double R2 = p.regionThreshold * p.regionThreshold;
+    // Centroid and normal side by side, for the searches' sake (they read both of every face
+    // they reach); invalid faces have none.
+    struct Face
+    {
+        Vec3d c, n;
+        bool valid;
+    };
+    std::vector<Face> F(nf);
+    for (int f = 0; f < nf; f++)
+        F[f] = Face{g.centroid[f], g.normal[f], g.valid[f] != 0};
     // Each face's region depends on its own N_theta alone (and on the input normals), so both
     // steps run face by face, the region search reusing the window that Eqs. 4-5 found.
     parallel_for_(Range(0, nf), [&](const Range& range) {
@@ -73,20 +83,20 @@ void filterFaceNormals(const Topology& t, const FaceGeometry& g, const Trilatera
         std::vector<int> inWindow(nf, -1);
         for (int f = range.start; f < range.end; f++)
         {
-            if (!g.valid[f])
+            if (!F[f].valid)
                 continue;
-            const Vec3d &x = g.centroid[f], &n0 = g.normal[f];
+            const Vec3d &x = F[f].c, &n0 = F[f].n;
             const double r2 = scale.window(f) * scale.window(f), kc = impl::negInvTwoSigma2(scale.sigma[f], 1);
             // Eqs. 4-5: the faces joined to f through edges, within the window.
             s.start(f, f);
-            growRegion(t.faceFaces, f, s, [&](int q) { return g.valid[q] && dist2(g.centroid[q], x) <= r2; });
+            growRegion(t.faceFaces, f, s, [&](int q) { return F[q].valid && dist2(F[q].c, x) <= r2; });
             int n = (int)s.queue.size();
             s.a.resize(n);
             for (int i = 0; i < n; i++)
             {
                 const int q = s.queue[i];
                 inWindow[q] = f;
-                s.a[i] = kc * dist2(g.centroid[q], x) + ks * dist2(g.normal[q], n0);
+                s.a[i] = kc * dist2(F[q].c, x) + ks * dist2(F[q].n, n0);
             }
             hal::exp64f(s.a.data(), s.a.data(), n);
             Vec3d sum;
@@ -94,7 +104,7 @@ void filterFaceNormals(const Topology& t, const FaceGeometry& g, const Trilatera
             // by noise (an impulse, a face flipped in its plane) would otherwise keep its normal,
             // as no other face is near it.
             for (int i = n > 1 ? 1 : 0; i < n; i++)
-                sum += g.normal[s.queue[i]] * s.a[i];
+                sum += F[s.queue[i]].n * s.a[i];
             const double len = norm(sum);
             const Vec3d nt = len > 0 ? sum * (1.0 / len) : n0;
 
@@ -110,13 +120,12 @@ void filterFaceNormals(const Topology& t, const FaceGeometry& g, const Trilatera
                     if (s.mark[*q] != tag)
                     {
                         s.mark[*q] = tag;
-                        if (g.valid[*q])
+                        if (F[*q].valid)
                             s.queue.push_back(*q);
                     }
             }
             growRegion(t.faceFaces, tag, s, [&](int q) {
-                return g.valid[q] && dist2(g.normal[q], nt) <= R2 &&
-                       (inWindow[q] == f || dist2(g.centroid[q], x) <= r2);
+                return F[q].valid && dist2(F[q].n, nt) <= R2 && (inWindow[q] == f || dist2(F[q].c, x) <= r2);
             });
             n = (int)s.queue.size();
             if (regionSize)
@@ -125,13 +134,13 @@ void filterFaceNormals(const Topology& t, const FaceGeometry& g, const Trilatera
             for (int i = 0; i < n; i++)
             {
                 const int q = s.queue[i];
-                s.a[i] = kc * dist2(g.centroid[q], x) + kn * dist2(g.normal[q], nt);
+                s.a[i] = kc * dist2(F[q].c, x) + kn * dist2(F[q].n, nt);
             }
             hal::exp64f(s.a.data(), s.a.data(), n);
             // Eq. 15: N_theta + the weighted mean of (N_f - N_theta) is the weighted mean of N_f.
             sum = Vec3d();
             for (int i = 0; i < n; i++)
-                sum += g.normal[s.queue[i]] * s.a[i];
+                sum += F[s.queue[i]].n * s.a[i];
             const double l2 = norm(sum);
             out[f] = l2 > 0 ? sum * (1.0 / l2) : nt;
         }

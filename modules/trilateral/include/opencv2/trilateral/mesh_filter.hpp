@@ -45,38 +45,57 @@ enum TrilateralMeshSolver
 
 Lengths are in the units of the vertex coordinates; normal differences are Euclidean norms of
 differences of unit vectors (2 sin(angle/2)). TrilateralMeshFilter::getUsedParams returns the
-values of the first iteration; cv::trilateral::stages::deriveMeshParams computes them.
+values of the first pass; cv::trilateral::stages::deriveMeshParams computes them.
 
-**Derivation** (§3.3 "the same rules", with normals in place of gradients; \f$\ell\f$ is the mean
-edge length of the input):
-- \f$\sigma_c = \sigma_{c\theta}\f$ = sigmaSpace, by default \f$1.5\,\ell\f$; windowRadius \f$= 2\sigma_c\f$
-  (the Gaussians are truncated there; \f$3\sigma_c\f$ did not lower the mean error on the
-  evaluation pairs, 8.8 and 5.2 degrees instead of 8.6 and 5.1, at more than twice the cost).
-- \f$\sigma_{s\theta} = \beta\f$ normalSpread (Eq. 11). normalSpread stands for
-  \f$\max G_{avg} - \min G_{avg}\f$ with vectors: the vertex normals are averaged over the vertices
-  within \f$\sigma_{c\theta}\f$ of each vertex, and normalSpread is twice the largest distance of
-  such an average from their mean (between one and two times the diameter of the set, and
-  unchanged by a rotation of the mesh). It is about 2 for a closed surface, so
-  \f$\sigma_{s\theta} \approx 0.3\f$, and small for a noisy plane.
-- \f$R = \sigma_{sN} = \sigma_{s\theta}\f$ (regionThreshold, sigmaNormalRange) and
-  \f$\sigma_{sV} = \sigma_{s\theta}\,\ell\f$ (sigmaDistance: §3.3 equates a gradient with a detail at
-  one sample spacing; \f$\ell\f$ is the mesh's).
-- With TRILATERAL_TUNING_NOISE_AWARE (the default) the normal parameters are at least
-  \f$2\hat\nu\f$ and sigmaDistance at least \f$2\hat d\f$, with \f$\hat\nu\f$ (normalNoise) the median
-  of \f$|n_f - n_g|\f$ over the edges between two faces and \f$\hat d\f$ (distanceNoise) the median
-  distance of a vertex to the plane through the mean of its neighbours. Both are re-estimated at
-  every iteration, so the filter becomes more selective as the mesh gets smoother. Without the
-  floors, noise of the order of \f$\sigma_{s\theta}\f$ is kept as if it were detail (the same
-  weakness as in TRILATERAL_TUNING_PAPER for signals).
-- iterations: 2 for the closed form (1, 2, 3 passes: 13.2, 8.2, 8.5 degrees mean error on the
-  evaluation pairs), 8 for the Ceres pipeline (4, 8, 12: 5.27, 5.06, 5.08 degrees);
-  fitNormalWeight 0.3, fitTangentWeight 1.
+**Scale.** Unless the user gives sigmaSpace, the filter works at the scale of the local edges:
+at a vertex, \f$\sigma_c = \sigma_{c\theta} = k\,\ell_v\f$ with \f$\ell_v\f$ the mean length of the
+edges at the vertex (at a face, the mean over its vertices) and k = 1 for the least-squares
+pipeline, 1.5 for the closed form; the window radius and the length sigmaDistance scale with it.
+sigmaSpace, windowRadius and sigmaDistance here are the values at the mean edge length
+\f$\ell\f$. So the parts of a mesh are each filtered at their own scale: a part a thousand times
+larger than another gives what it gives alone, and costs no more.
+
+**Noise.** With TRILATERAL_TUNING_NOISE_AWARE (the default), everything else follows the noise
+of the input along its normals, \f$\hat\nu\f$ in local edge lengths (stages::estimateMeshNoise;
+distanceNoise is \f$\hat\nu\,\ell\f$), which the surface's own curvature does not enter:
+- the ranges: \f$\sigma_{s\theta} = R = \sigma_{sN} = c \cdot 1.5\,\hat\nu\f$ and
+  \f$\sigma_{sV} = c\,\hat\nu\,\ell\f$, where \f$1.5\,\hat\nu\f$ (normalNoise) is the median difference
+  of adjacent face normals that noise of deviation \f$\hat\nu\f$ causes on a plane, and c = 2 for
+  the least-squares pipeline, 1 for the closed form. Differences of normals up to the noise's
+  are averaged, larger ones are kept as features: light noise gets narrow ranges. From its second
+  pass on, the least-squares pipeline narrows its ranges as the noise left on its own output
+  (estimated the same way) decreases, down to the paper's value \f$\beta\f$ normalSpread (or the
+  first pass's, when that is lower): coarse to fine, wide ranges first to remove heavy noise,
+  then narrow ones to sharpen the features again;
+- the fit weights (least squares): fitNormalWeight \f$= 0.3\,(0.3/\hat\nu)^2\f$, in inverse
+  proportion to the noise variance, so that the vertices of a mesh with light noise stay near
+  their input; fitTangentWeight \f$= (0.3/\hat\tau)^2\f$ with \f$\hat\tau\f$ the noise across the
+  normals, estimated likewise but at most \f$\hat\nu\f$ (a mesh sampled unevenly along its surface
+  is not noisy for that); fitMembraneWeight 4;
+- at least 0.01 edge lengths of noise is assumed, so that a noise-free mesh gets finite
+  parameters (and its vertices held 900 times as firmly as at the reference noise, 0.3);
+- iterations (at most): 4 for the least-squares pipeline, which stops earlier when a pass moves
+  no vertex by more than 0.001 local edge lengths; 2 for the closed form.
+
+TRILATERAL_TUNING_PAPER keeps the rules of §3.3 with normals for gradients: \f$\sigma_{s\theta} =
+\beta\f$ normalSpread (Eq. 11), \f$R = \sigma_{sN} = \sigma_{s\theta}\f$, \f$\sigma_{sV} = \sigma_{s\theta}\,\ell\f$,
+fit weights 0.3 and 1, no membrane. normalSpread stands for \f$\max G_{avg} - \min G_{avg}\f$ with
+vectors: the vertex normals are averaged over the vertices within \f$\sigma_{c\theta}\f$ of each
+vertex, and normalSpread is twice the largest distance of such an average from their mean
+(between one and two times the diameter of the set, and unchanged by a rotation of the mesh).
+It is about 2 for a closed surface, and small for a noisy plane, which §3.3's rules therefore
+hardly smooth.
+
+The constants were chosen on half of the meshes of the module's evaluation (see
+doc/mesh_denoising.md, which also gives the measurements behind them and where they fail: a mesh
+as coarse as its own detail, as a 1000-face figure, looks noisy and is smoothed).
 */
 struct CV_EXPORTS_W_SIMPLE TrilateralMeshParams
 {
     CV_WRAP TrilateralMeshParams();
 
-    //! \f$\sigma_c = \sigma_{c\theta}\f$: standard deviation of the domain Gaussians (3-D distance).
+    //! \f$\sigma_c = \sigma_{c\theta}\f$: standard deviation of the domain Gaussians (3-D
+    //! distance), at the mean edge length when derived (see above).
     CV_PROP_RW double sigmaSpace;
     //! Neighbours farther than this from the centre take no part (\f$2\sigma_c\f$).
     CV_PROP_RW double windowRadius;
@@ -88,13 +107,13 @@ struct CV_EXPORTS_W_SIMPLE TrilateralMeshParams
     CV_PROP_RW double sigmaNormalRange;
     //! Range of \f$s_V\f$ in the trilateral vertex filter (Eqs. 18-19), a length.
     CV_PROP_RW double sigmaDistance;
-    //! Filter passes; each recomputes the normals from the positions of the previous pass.
+    //! Filter passes, at most; each recomputes the normals from the positions of the previous pass.
     CV_PROP_RW int iterations;
     //! The TrilateralMeshSolver used (never TRILATERAL_MESH_SOLVER_AUTO in used parameters).
     CV_PROP_RW int solver;
-    //! Ceres fit: weight of a vertex's motion along its normal, against the edge terms.
+    //! Least-squares fit: weight of a vertex's motion along its normal, against the edge terms.
     CV_PROP_RW double fitNormalWeight;
-    //! Ceres fit: weight of a vertex's motion across its normal.
+    //! Least-squares fit: weight of a vertex's motion across its normal.
     CV_PROP_RW double fitTangentWeight;
     //! Least-squares fit: weight of the membrane term, which evens the vertices out along the
     //! surface (see TRILATERAL_MESH_SOLVER_LEAST_SQUARES); 0 with TRILATERAL_TUNING_PAPER.
@@ -103,9 +122,11 @@ struct CV_EXPORTS_W_SIMPLE TrilateralMeshParams
     CV_PROP_RW double meanEdgeLength;
     //! The spread of averaged normals of Eq. 11 (see above).
     CV_PROP_RW double normalSpread;
-    //! \f$\hat\nu\f$, the estimated normal noise; 0 in TRILATERAL_TUNING_PAPER mode.
+    //! The median difference of adjacent face normals the estimated noise causes,
+    //! \f$1.5\,\hat\nu\f$; 0 in TRILATERAL_TUNING_PAPER mode.
     CV_PROP_RW double normalNoise;
-    //! \f$\hat d\f$, the estimated position noise; 0 in TRILATERAL_TUNING_PAPER mode.
+    //! The estimated noise along the normals, \f$\hat\nu\,\ell\f$ (a length); 0 in
+    //! TRILATERAL_TUNING_PAPER mode.
     CV_PROP_RW double distanceNoise;
 };
 
@@ -133,7 +154,7 @@ struct CV_EXPORTS_W_SIMPLE TrilateralMeshStatistics
     //! Vertices of no face (copied unchanged).
     CV_PROP_RW int isolatedVertices;
     //! Vertices of folded faces moved along the surface to unfold them, summed over the
-    //! iterations (see stages::relaxMeshFoldOvers).
+    //! passes (see stages::relaxMeshFoldOvers).
     CV_PROP_RW int relaxedVertices;
     //! Vertices whose displacement by the filter the final fold-over safeguard shortened or
     //! cancelled (see stages::guardMeshFoldOvers).
@@ -165,8 +186,8 @@ The vertex positions are smoothed towards a piecewise-smooth surface whose sharp
 normals are smoothed only over an adaptive region of faces similar to the vertex's, grown by
 breadth-first search, so that no smoothing crosses a sharp crease.
 
-**The paper's pipeline** (TRILATERAL_MESH_SOLVER_CLOSED_FORM), per iteration:
--# vertex normals \f$N_V\f$: the given ones in the first iteration, else the area-weighted means
+**The paper's pipeline** (TRILATERAL_MESH_SOLVER_CLOSED_FORM), per pass:
+-# vertex normals \f$N_V\f$: the given ones in the first pass, else the area-weighted means
    of the incident face normals;
 -# \f$N_{\theta V}\f$: bilateral filtering of the vertex normals (Eqs. 4-5 with normals for
    gradients), domain Gaussian on the 3-D distance, over the vertices joined to V by edges within
@@ -181,33 +202,30 @@ breadth-first search, so that no smoothing crosses a sharp crease.
    projections on \f$P_V\f$ and a range Gaussian of sigmaDistance, are averaged, and V moves by the
    mean.
 
-**The Ceres pipeline** (TRILATERAL_MESH_SOLVER_CERES), per iteration: the same normal filter
-(Eqs. 4-5, 12, 14-16) centred at each face (its centroid and normal in place of V's), then
-the vertices fitted to the filtered face normals (see TRILATERAL_MESH_SOLVER_CERES), anchored to
-the input positions with fitNormalWeight along the vertex normal and fitTangentWeight across it.
+**The least-squares pipeline** (TRILATERAL_MESH_SOLVER_LEAST_SQUARES, the default), per pass:
+the same normal filter (Eqs. 4-5, 12, 14-16) centred at each face (its centroid and normal in
+place of V's; Eqs. 4-5 leave the face's own normal out when it has neighbours, so that a face
+turned by noise, an impulse or a face flipped in its plane, does not keep its normal for want of
+a similar one), then the vertices fitted to the filtered face normals (see
+TRILATERAL_MESH_SOLVER_LEAST_SQUARES), anchored to the input positions. The passes approach a
+fixed point; they stop when one moves no vertex by more than 0.001 local edge lengths.
 
 **Fold-overs** (both pipelines; not in the paper). Every face has a filtered normal, the normal
-the vertex update aims at: the face's own in the Ceres pipeline, the normalised sum of
+the vertex update aims at: the face's own in the least-squares pipeline, the normalised sum of
 \f$N_{V,out}\f$ over its corners in the closed form (TrilateralMeshFilter::getFilteredFaceNormals).
-- After the vertex update of each iteration, the faces more than 90 degrees from their filtered
+- After the vertex update of each pass, the faces more than 90 degrees from their filtered
   normal are relaxed once along the surface (stages::relaxMeshFoldOvers). Neither update can
-  undo such a fold: the closed form moves vertices along normals, and the fit's energy is as low
-  for a face lying in its target plane the wrong way round as for one lying the right way.
-- After the last iteration, the whole displacement goes through the fold-over safeguard
+  undo such a fold: the closed form moves vertices along normals, and the fit's edge terms are
+  as low for a face lying in its target plane the wrong way round as for one lying the right way.
+- After the last pass, the whole displacement goes through the fold-over safeguard
   (stages::guardMeshFoldOvers) with the last filtered normals: where a face would end more than
   90 degrees both from its input orientation and from its filtered normal, or without area, the
   displacements of its vertices are halved, up to three times, then cancelled. So no face of the
   output is turned over by the filter, for any input. Faces folded in the input may stay folded
   where the filtered normals agree with them (an input fold is not always distinguishable from
   a feature).
-- On the evaluation pairs the two steps lower the mean normal error from 8.6 to 8.2 degrees
-  (closed form) and from 5.14 to 5.06 (Ceres). Without them the closed form turned up to 79
-  faces per pair over (from both their input orientation and their filtered normal), the Ceres
-  pipeline up to 1; with them none, and on every pair fewer faces than in the input are more
-  than 90 degrees from the ground truth. The relaxation moves up to 11 % of the vertices
-  (counted once per iteration), the safeguard at most 8 per mesh.
 
-**Interpretations** (each covered by a test):
+**Interpretations** (each covered by a test; doc/mesh_denoising.md has the measurements):
 - every \f$\sigma\f$ is a standard deviation; weights are Gaussians \f$e^{-d^2/2\sigma^2}\f$;
   normals are unit vectors and every filtered normal is normalised;
 - breadth-first searches follow the mesh's connectivity: vertices through edges, faces through
@@ -216,20 +234,15 @@ the vertex update aims at: the face's own in the Ceres pipeline, the normalised 
 - a region always holds the faces around its centre (around V; for a face, those sharing a
   vertex with it) and grows from them by Eq. 12. The paper starts the search "at vertex V";
   testing the first ring too leaves a vertex whose own faces are all outliers with an empty
-  region, so that it never moves (9.5 degrees mean error on the evaluation pairs instead of 8.6;
-  5.5 instead of 5.1 for the Ceres pipeline);
+  region, so that it never moves;
 - Eq. 18 moves V along \f$N_{V,out}\f$ by a distance measured along \f$N_{\theta V}\f$; here V moves
   along \f$N_{\theta V}\f$, the direction the distance was measured in, which places it on the
-  weighted mean plane parallel to \f$P_V\f$ (8.6 degrees instead of 8.7, and fewer faces turned
-  over: 15 instead of 30 on the block pair); \f$N_{V,out}\f$ is the output normal;
-- iterations re-estimate the normals from the new positions (the paper shows a single pass);
-- the comparisons in these interpretations, of the windows in TrilateralMeshParams and of the
-  robust loss in TRILATERAL_MESH_SOLVER_CERES were measured without the fold-over steps; those
-  of the iteration counts and of the fold-over steps themselves with them;
+  weighted mean plane parallel to \f$P_V\f$; \f$N_{V,out}\f$ is the output normal;
+- passes re-estimate the normals from the new positions (the paper shows a single pass);
 - at a sharp crease the faces around a vertex lie on both sides, so the single plane
   \f$P_V\f$ of the closed form cuts the crease: on a noisy cube its 90-degree edges come out
-  near 55 degrees. The Ceres pipeline, which gives every face its own plane, keeps them within
-  a degree.
+  near 55 degrees, and the closed form blunts them even on a clean cube. The least-squares
+  pipeline, which gives every face its own plane, keeps them within a few degrees.
 
 **Meshes.** vertices: N x 3 (one channel) or N x 1 / 1 x N (three channels), CV_32F or CV_64F;
 faces: M x 3 (or M x 1 / 1 x M three-channel) CV_32S vertex indices from 0, counter-clockwise
@@ -239,7 +252,7 @@ layout and type of vertices and the same vertex order; the faces are not changed
 - an empty vertex set: dst (and dstNormals) are released; faces must then be empty;
 - faces that name a vertex twice, repeated copies of a face (the same vertices in any order) and
   faces of zero area in the input (no normal): ignored, as if absent, and kept in the face list.
-  A face whose area vanishes during the iterations takes no part while it has none;
+  A face whose area vanishes during the passes takes no part while it has none;
 - boundaries: filtered like the rest with one-sided neighbourhoods; vertices move along normals,
   so open borders do not shrink inwards (the fold-over relaxation leaves vertices on boundary and
   non-manifold edges in place);
@@ -250,13 +263,14 @@ layout and type of vertices and the same vertex order; the faces are not changed
 @param vertices input positions.
 @param faces triangles.
 @param dst output positions, same layout and type as vertices.
-@param sigmaSpace \f$\sigma_{c\theta}\f$ in model units; 0 derives \f$1.5\,\ell\f$; must be finite and >= 0.
+@param sigmaSpace \f$\sigma_{c\theta}\f$ in model units, the same everywhere; 0 derives it from the
+local edge lengths (see TrilateralMeshParams); must be finite and >= 0.
 @param solver one of TrilateralMeshSolver.
 @param normals optional vertex normals, same layout as vertices (any length; a zero row means
-unknown). Used as \f$N_V\f$ in the first closed-form iteration; the Ceres pipeline filters face
-normals, which come from the positions, and does not use them.
+unknown). Used as \f$N_V\f$ in the first pass (the noise estimate and, in the closed form, the
+normal filter); the least-squares pipeline filters face normals, which come from the positions.
 @param dstNormals optional output: the filtered vertex normals (\f$N_{V,out}\f$ of the last
-closed-form iteration; for the Ceres pipeline the area-weighted means of the filtered face normals
+closed-form pass; for the least-squares pipeline the area-weighted means of the filtered face normals
 around each vertex), unit length (zero for a vertex without a face of non-zero area), layout and
 type of vertices.
 */
@@ -268,8 +282,8 @@ CV_EXPORTS_W void trilateralMeshFilter(InputArray vertices, InputArray faces, Ou
 the last mesh and the sizes of its regions. See trilateralMeshFilter for the method.
 
 Overrides: sigmaNormal, regionThreshold, sigmaNormalRange, sigmaDistance, fitNormalWeight and
-fitTangentWeight replace the derived value in every iteration when set > 0; sigmaSpace 0 and
-iterations -1 derive. Setters throw cv::Exception for values out of range.
+fitTangentWeight, fitMembraneWeight replace the derived value in every pass when set > 0;
+sigmaSpace 0 and iterations -1 derive. Setters throw cv::Exception for values out of range.
 */
 class CV_EXPORTS_W TrilateralMeshFilter : public Algorithm
 {
@@ -278,7 +292,7 @@ public:
     CV_WRAP virtual void filter(InputArray vertices, InputArray faces, OutputArray dst,
                                 InputArray normals = noArray(), OutputArray dstNormals = noArray()) = 0;
 
-    /** @brief \f$\sigma_{c\theta}\f$ in model units (>= 0); 0 derives it from the mean edge length. */
+    /** @brief \f$\sigma_{c\theta}\f$ in model units, the same everywhere (>= 0); 0 derives it from the local edge lengths. */
     CV_WRAP virtual double getSigmaSpace() const = 0;
     /** @copybrief getSigmaSpace @see getSigmaSpace */
     CV_WRAP virtual void setSigmaSpace(double sigmaSpace) = 0;
@@ -315,11 +329,11 @@ public:
     CV_WRAP virtual double getSigmaDistance() const = 0;
     /** @copybrief getSigmaDistance @see getSigmaDistance */
     CV_WRAP virtual void setSigmaDistance(double sigmaDistance) = 0;
-    /** @brief Override of TrilateralMeshParams::fitNormalWeight (Ceres fit); 0 derives it (default). */
+    /** @brief Override of TrilateralMeshParams::fitNormalWeight (least-squares fit); 0 derives it (default). */
     CV_WRAP virtual double getFitNormalWeight() const = 0;
     /** @copybrief getFitNormalWeight @see getFitNormalWeight */
     CV_WRAP virtual void setFitNormalWeight(double weight) = 0;
-    /** @brief Override of TrilateralMeshParams::fitTangentWeight (Ceres fit); 0 derives it (default). */
+    /** @brief Override of TrilateralMeshParams::fitTangentWeight (least-squares fit); 0 derives it (default). */
     CV_WRAP virtual double getFitTangentWeight() const = 0;
     /** @copybrief getFitTangentWeight @see getFitTangentWeight */
     CV_WRAP virtual void setFitTangentWeight(double weight) = 0;
@@ -328,18 +342,18 @@ public:
     /** @copybrief getFitMembraneWeight @see getFitMembraneWeight */
     CV_WRAP virtual void setFitMembraneWeight(double weight) = 0;
 
-    /** @brief Parameters of the first iteration of the last call; all zero before the first call. */
+    /** @brief Parameters of the first pass of the last call; all zero before the first call. */
     CV_WRAP virtual TrilateralMeshParams getUsedParams() const = 0;
     /** @brief Counts of the last mesh's elements and defects. */
     CV_WRAP virtual TrilateralMeshStatistics getStatistics() const = 0;
-    /** @brief Number of faces in the adaptive region of each centre in the last iteration of the
+    /** @brief Number of faces in the adaptive region of each centre in the last pass of the
     last call, CV_32SC1: N x 1 (one per vertex) for the closed form, M x 1 (one per face) for the
-    Ceres pipeline. Empty before the first call or when no iteration ran. */
+    least-squares pipeline. Empty before the first call or when no pass ran. */
     CV_WRAP virtual void getRegionSize(OutputArray regionSize) const = 0;
-    /** @brief The filtered face normals of the last iteration of the last call, the normals the
+    /** @brief The filtered face normals of the last pass of the last call, the normals the
     vertex update aimed at: M x 3, the depth of the vertices, unit rows (zero rows for faces
     without one). For the closed form, the normalised sum of \f$N_{V,out}\f$ over the face's
-    vertices. Empty before the first call or when no iteration ran. */
+    vertices. Empty before the first call or when no pass ran. */
     CV_WRAP virtual void getFilteredFaceNormals(OutputArray faceNormals) const = 0;
 
     /** @brief An object told the progress of every later call of filter(); empty (the default) for
@@ -353,7 +367,7 @@ public:
 
 @param sigmaSpace \f$\sigma_{c\theta}\f$ in model units; 0 derives it.
 @param solver one of TrilateralMeshSolver.
-@param iterations number of passes; -1 derives it.
+@param iterations number of passes (at most); -1 derives it.
 */
 CV_EXPORTS_W Ptr<TrilateralMeshFilter> createTrilateralMeshFilter(double sigmaSpace = 0,
                                                                   int solver = TRILATERAL_MESH_SOLVER_AUTO,
@@ -404,7 +418,7 @@ windowRadius, sigmaNormal, regionThreshold and sigmaNormalRange of @p params.
 CV_EXPORTS void trilateralMeshFaceNormals(InputArray vertices, InputArray faces, OutputArray faceNormals,
                                           const TrilateralMeshParams& params, OutputArray regionSize = noArray());
 
-/** @brief The least-squares fit of TRILATERAL_MESH_SOLVER_CERES: positions starting at
+/** @brief The least-squares fit of TRILATERAL_MESH_SOLVER_LEAST_SQUARES: positions starting at
 @p vertices whose edges are orthogonal to @p faceNormals (M x 3, zero rows ignored), anchored to
 @p anchor (layout of vertices) with the fitNormalWeight and fitTangentWeight of @p params, lengths
 in units of params.meanEdgeLength (when 0: of the mean length of the edges at each vertex of
@@ -421,7 +435,7 @@ normal or of its own normal before the move. While a face is not, the moves of i
 halved, up to three times, and then cancelled. A face whose vertices are all back where they
 were is acceptable, so this ends with every face that has an area in @p vertices acceptable.
 The filter applies it to its whole displacement (from its input to its output, the targets being
-the filtered face normals of the last iteration), so that no face of its output is turned over
+the filtered face normals of the last pass), so that no face of its output is turned over
 both from the input and from its filtered normal, and to each relaxMeshFoldOvers step.
 
 @param vertices positions before the move.
@@ -437,7 +451,7 @@ CV_EXPORTS int guardMeshFoldOvers(InputArray vertices, InputArray faces, InputAr
                                   InputArray moved, OutputArray dst);
 
 /** @brief One relaxation step along the surface for the faces turned over, the unfolding step of
-trilateralMeshFilter's iterations.
+trilateralMeshFilter's passes.
 
 A face is turned over when it is more than 90 degrees from its (non-zero) target normal, or has
 no area. Each vertex of such a face moves to the mean of its neighbours (the vertices it shares
@@ -458,7 +472,7 @@ rows: faces that are not tested.
 */
 CV_EXPORTS int relaxMeshFoldOvers(InputArray vertices, InputArray faces, InputArray targetNormals, OutputArray dst);
 
-/** @brief The parameters trilateralMeshFilter derives for the first iteration (see
+/** @brief The parameters trilateralMeshFilter derives for the first pass (see
 TrilateralMeshParams); overrides as in TrilateralMeshFilter (fields > 0 replace derived values). */
 CV_EXPORTS TrilateralMeshParams deriveMeshParams(InputArray vertices, InputArray faces, double sigmaSpace = 0,
                                                  double beta = 0.15, int tuning = TRILATERAL_TUNING_NOISE_AWARE,
