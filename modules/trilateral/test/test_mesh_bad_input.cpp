@@ -130,7 +130,16 @@ TEST(TrilateralMeshBadInput, bad_parameters)
     EXPECT_THROW(f->setSigmaDistance(-1), cv::Exception);
     EXPECT_THROW(f->setFitNormalWeight(-1), cv::Exception);
     EXPECT_THROW(f->setFitTangentWeight(-1), cv::Exception);
+    EXPECT_THROW(f->setFitMembraneWeight(-1), cv::Exception);
     EXPECT_THROW(createTrilateralMeshFilter(-1), cv::Exception);
+    // The noise estimate checks its mesh like the filter does.
+    Mat badFaces = m.F.clone();
+    badFaces.at<int>(2, 1) = m.V.rows;
+    EXPECT_THROW(stages::estimateMeshNoise(m.V, badFaces), cv::Exception);
+    EXPECT_THROW(stages::estimateMeshNoise(m.V.reshape(1, 1), m.F), cv::Exception);
+    TrilateralMeshParams q = stages::deriveMeshParams(m.V, m.F);
+    q.fitMembraneWeight = -1;
+    EXPECT_THROW(stages::fitMeshToFaceNormals(m.V, m.F, Mat::zeros(m.F.rows, 3, CV_64F), m.V, out, q), cv::Exception);
     // A stage needs a usable sigma.
     Mat normals, smoothed;
     stages::meshVertexNormals(m.V, m.F, normals);
