@@ -9,7 +9,7 @@ packages=(
     # toolchain
     build-essential cmake ninja-build ccache pkg-config dpkg-dev
     # the standalone build, its tests and the samples
-    libopencv-dev libopencv-contrib-dev libgtest-dev libceres-dev libopenmesh-dev
+    libopencv-dev libopencv-contrib-dev libgtest-dev libopenmesh-dev
     # the standalone Python binding (pybind11, for Debian's python3 with numpy and cv2)
     pybind11-dev
     # the API reference (doxygen doc/Doxyfile): doxygen, and bibtex (texlive-base's configuration

@@ -4,7 +4,6 @@
 set(TRILATERAL_SHARED_DIR "${CMAKE_CURRENT_LIST_DIR}/../../../shared" CACHE PATH
     "Folder with the evaluation data (data/hdr, data/mesh); tests that need it are skipped when absent")
 include("${CMAKE_CURRENT_LIST_DIR}/cmake/kernel_isa_flags.cmake")
-include("${CMAKE_CURRENT_LIST_DIR}/cmake/ceres_link.cmake")
 trilateral_set_kernel_isa_flags("${CMAKE_CURRENT_LIST_DIR}/src")
 
 if(COMMAND ocv_define_module)
@@ -12,15 +11,6 @@ if(COMMAND ocv_define_module)
   set(CMAKE_CXX_STANDARD 17)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
   ocv_define_module(trilateral opencv_core opencv_imgproc opencv_photo WRAP python)
-  # Optional: the Ceres solver for the mesh filter's least-squares vertex update.
-  find_package(Ceres QUIET)
-  if(Ceres_FOUND)
-    trilateral_ceres_target(trilateral_ceres)   # cmake/ceres_link.cmake: Debian's shared libceres
-    ocv_target_link_libraries(${the_module} PRIVATE ${trilateral_ceres})
-    ocv_target_compile_definitions(${the_module} PRIVATE HAVE_CERES)
-  else()
-    message(STATUS "trilateral: Ceres not found, the mesh filter's Ceres vertex update is disabled (Debian: libceres-dev)")
-  endif()
   foreach(t opencv_test_trilateral opencv_perf_trilateral)
     if(TARGET ${t})
       target_compile_definitions(${t} PRIVATE "TRILATERAL_SHARED_DIR=\"${TRILATERAL_SHARED_DIR}\"")
@@ -68,16 +58,6 @@ set_target_properties(opencv_trilateral PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   VERSION "${OpenCV_VERSION_MAJOR}.${OpenCV_VERSION_MINOR}.${OpenCV_VERSION_PATCH}"
   SOVERSION "${OpenCV_VERSION_MAJOR}${minor_2digits}")
-# Optional: the Ceres solver for the mesh filter's least-squares vertex update.
-find_package(Ceres QUIET)
-if(Ceres_FOUND)
-  trilateral_ceres_target(trilateral_ceres)   # cmake/ceres_link.cmake: Debian's shared libceres
-  target_link_libraries(opencv_trilateral PRIVATE ${trilateral_ceres})
-  target_compile_definitions(opencv_trilateral PRIVATE HAVE_CERES)
-else()
-  message(STATUS "trilateral: Ceres not found, the mesh filter's Ceres vertex update is disabled (Debian: libceres-dev)")
-endif()
-
 if(OPENCV_TRILATERAL_INSTALL)
   set(config_dir "${CMAKE_INSTALL_LIBDIR}/cmake/opencv_trilateral")
   install(TARGETS opencv_trilateral EXPORT opencv_trilateralTargets

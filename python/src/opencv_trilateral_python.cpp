@@ -360,6 +360,7 @@ PYBIND11_MODULE(_opencv_trilateral, m)
     m.attr("TONEMAP_BASE_BILATERAL") = (int)tri::TONEMAP_BASE_BILATERAL;
     m.attr("TRILATERAL_MESH_SOLVER_AUTO") = (int)tri::TRILATERAL_MESH_SOLVER_AUTO;
     m.attr("TRILATERAL_MESH_SOLVER_CLOSED_FORM") = (int)tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM;
+    m.attr("TRILATERAL_MESH_SOLVER_LEAST_SQUARES") = (int)tri::TRILATERAL_MESH_SOLVER_LEAST_SQUARES;
     m.attr("TRILATERAL_MESH_SOLVER_CERES") = (int)tri::TRILATERAL_MESH_SOLVER_CERES;
 
     // ---- Parameter structures (CV_EXPORTS_W_SIMPLE: plain fields) ------------------------------
@@ -386,6 +387,7 @@ PYBIND11_MODULE(_opencv_trilateral, m)
         .def_readwrite("solver", &tri::TrilateralMeshParams::solver)
         .def_readwrite("fitNormalWeight", &tri::TrilateralMeshParams::fitNormalWeight)
         .def_readwrite("fitTangentWeight", &tri::TrilateralMeshParams::fitTangentWeight)
+        .def_readwrite("fitMembraneWeight", &tri::TrilateralMeshParams::fitMembraneWeight)
         .def_readwrite("meanEdgeLength", &tri::TrilateralMeshParams::meanEdgeLength)
         .def_readwrite("normalSpread", &tri::TrilateralMeshParams::normalSpread)
         .def_readwrite("normalNoise", &tri::TrilateralMeshParams::normalNoise)
@@ -403,7 +405,9 @@ PYBIND11_MODULE(_opencv_trilateral, m)
         .def_readwrite("zeroAreaFaces", &tri::TrilateralMeshStatistics::zeroAreaFaces)
         .def_readwrite("isolatedVertices", &tri::TrilateralMeshStatistics::isolatedVertices)
         .def_readwrite("relaxedVertices", &tri::TrilateralMeshStatistics::relaxedVertices)
-        .def_readwrite("guardedVertices", &tri::TrilateralMeshStatistics::guardedVertices);
+        .def_readwrite("guardedVertices", &tri::TrilateralMeshStatistics::guardedVertices)
+        .def_readwrite("passes", &tri::TrilateralMeshStatistics::passes)
+        .def_readwrite("solverIterations", &tri::TrilateralMeshStatistics::solverIterations);
 
     // ---- cv::Algorithm and cv::Tonemap ---------------------------------------------------------
     py::class_<cv::Algorithm, std::shared_ptr<cv::Algorithm>>(m, "Algorithm")
@@ -558,6 +562,7 @@ PYBIND11_MODULE(_opencv_trilateral, m)
     defProperty(mesh, "getSigmaDistance", &TM::getSigmaDistance, "setSigmaDistance", &TM::setSigmaDistance, "sigmaDistance");
     defProperty(mesh, "getFitNormalWeight", &TM::getFitNormalWeight, "setFitNormalWeight", &TM::setFitNormalWeight, "weight");
     defProperty(mesh, "getFitTangentWeight", &TM::getFitTangentWeight, "setFitTangentWeight", &TM::setFitTangentWeight, "weight");
+    defProperty(mesh, "getFitMembraneWeight", &TM::getFitMembraneWeight, "setFitMembraneWeight", &TM::setFitMembraneWeight, "weight");
     mesh.def("getUsedParams", &TM::getUsedParams, "getUsedParams() -> retval");
     mesh.def("getStatistics", &TM::getStatistics, "getStatistics() -> retval");
     defOutput(mesh, "getRegionSize", &TM::getRegionSize, "regionSize");

@@ -8,6 +8,7 @@
 #include "precomp.hpp"
 #include "opencv2/trilateral/tonemap.hpp"
 #include "tonemap_base.hpp"
+#include "algorithm_io.hpp"
 
 #include "opencv2/core/hal/hal.hpp"
 
@@ -257,25 +258,15 @@ public:
 
     void read(const FileNode& fn) CV_OVERRIDE
     {
-        checkStoredName(fn, getDefaultName(), "TonemapTrilateral");
-        // Through the setters, so that a bad file is reported like a bad argument; an absent
-        // entry keeps the current value.
-        if (!fn["gamma"].empty())
-            setGamma((float)fn["gamma"]);
-        if (!fn["contrast"].empty())
-            setContrast((float)fn["contrast"]);
-        if (!fn["saturation"].empty())
-            setSaturation((float)fn["saturation"]);
-        if (!fn["sigmaSpace"].empty())
-            setSigmaSpace((float)fn["sigmaSpace"]);
-        if (!fn["beta"].empty())
-            setBeta((float)fn["beta"]);
-        if (!fn["sigmaRange"].empty())
-            setSigmaRange((float)fn["sigmaRange"]);
-        if (!fn["reductionFactor"].empty())
-            setReductionFactor((int)fn["reductionFactor"]);
-        if (!fn["baseFilter"].empty())
-            setBaseFilter((int)fn["baseFilter"]);
+        impl::checkAlgorithmName(fn, getDefaultName());
+        impl::readParam(fn, "gamma", this, &TonemapTrilateral::setGamma);
+        impl::readParam(fn, "contrast", this, &TonemapTrilateral::setContrast);
+        impl::readParam(fn, "saturation", this, &TonemapTrilateral::setSaturation);
+        impl::readParam(fn, "sigmaSpace", this, &TonemapTrilateral::setSigmaSpace);
+        impl::readParam(fn, "beta", this, &TonemapTrilateral::setBeta);
+        impl::readParam(fn, "sigmaRange", this, &TonemapTrilateral::setSigmaRange);
+        impl::readParam(fn, "reductionFactor", this, &TonemapTrilateral::setReductionFactor);
+        impl::readParam(fn, "baseFilter", this, &TonemapTrilateral::setBaseFilter);
     }
 
     // A valid FileStorage key, so that Algorithm::save() works (it writes the object under this name).

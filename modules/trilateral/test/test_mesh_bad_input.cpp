@@ -130,7 +130,16 @@ TEST(TrilateralMeshBadInput, bad_parameters)
     EXPECT_THROW(f->setSigmaDistance(-1), cv::Exception);
     EXPECT_THROW(f->setFitNormalWeight(-1), cv::Exception);
     EXPECT_THROW(f->setFitTangentWeight(-1), cv::Exception);
+    EXPECT_THROW(f->setFitMembraneWeight(-1), cv::Exception);
     EXPECT_THROW(createTrilateralMeshFilter(-1), cv::Exception);
+    // The noise estimate checks its mesh like the filter does.
+    Mat badFaces = m.F.clone();
+    badFaces.at<int>(2, 1) = m.V.rows;
+    EXPECT_THROW(stages::estimateMeshNoise(m.V, badFaces), cv::Exception);
+    EXPECT_THROW(stages::estimateMeshNoise(m.V.reshape(1, 1), m.F), cv::Exception);
+    TrilateralMeshParams q = stages::deriveMeshParams(m.V, m.F);
+    q.fitMembraneWeight = -1;
+    EXPECT_THROW(stages::fitMeshToFaceNormals(m.V, m.F, Mat::zeros(m.F.rows, 3, CV_64F), m.V, out, q), cv::Exception);
     // A stage needs a usable sigma.
     Mat normals, smoothed;
     stages::meshVertexNormals(m.V, m.F, normals);
@@ -176,23 +185,6 @@ TEST(TrilateralMeshBadInput, fold_over_stages)
     out = Mat::ones(2, 3, CV_64F);
     EXPECT_EQ(stages::relaxMeshFoldOvers(Mat(), Mat(), Mat(), out), 0);
     EXPECT_TRUE(out.empty());
-}
-
-TEST(TrilateralMeshBadInput, ceres_solver_in_a_build_without_it)
-{
-    const Mesh m = noisyCube();
-    const bool have = stages::deriveMeshParams(m.V, m.F).solver == TRILATERAL_MESH_SOLVER_CERES;
-    Mat out;
-    if (have)
-    {
-        EXPECT_NO_THROW(trilateralMeshFilter(m.V, m.F, out, 0, TRILATERAL_MESH_SOLVER_CERES));
-        return;
-    }
-    const cv::Exception err = thrown([&] { trilateralMeshFilter(m.V, m.F, out, 0, TRILATERAL_MESH_SOLVER_CERES); });
-    EXPECT_EQ(err.code, Error::StsNotImplemented);
-    EXPECT_NE(err.err.find("Ceres"), std::string::npos) << err.err;
-    // AUTO falls back to the closed form.
-    EXPECT_NO_THROW(trilateralMeshFilter(m.V, m.F, out));
 }
 
 TEST(TrilateralMeshBadInput, empty_mesh)
