@@ -67,7 +67,7 @@ expect 2 "^error: --crop needs X,Y,W,H as four integers" -- "$tonemap" "$hdr" "$
 expect 2 "^error: --method must be 'trilateral', 'bilateral'" -- "$tonemap" "$hdr" "$work/out.png" --method=durand
 expect 2 "^error: --panels: unknown method 'durand'" -- "$tonemap" "$hdr" "$work/out.png" --compare="$work/c.jpg" --panels=trilateral,durand
 expect 2 "^error: --iterations must be >= -1, got -5$" -- "$mesh" "$work/grid.obj" "$work/out.obj" --iterations=-5
-expect 2 "^error: --solver must be 'auto', 'closed' or 'ceres', got 'qr'$" -- "$mesh" "$work/grid.obj" "$work/out.obj" --solver=qr
+expect 2 "^error: --solver must be 'auto', 'closed' or 'least-squares', got 'qr'$" -- "$mesh" "$work/grid.obj" "$work/out.obj" --solver=qr
 expect 2 "the mesh formats are .obj, .off and .ply" -- "$mesh" "$work/grid.obj" "$work/out.stl"
 
 echo "--- an 8-bit image given to the tone mapper points to --exposures"

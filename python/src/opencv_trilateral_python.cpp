@@ -375,6 +375,7 @@ PYBIND11_MODULE(_opencv_trilateral, m)
     m.attr("TONEMAP_BASE_BILATERAL") = (int)tri::TONEMAP_BASE_BILATERAL;
     m.attr("TRILATERAL_MESH_SOLVER_AUTO") = (int)tri::TRILATERAL_MESH_SOLVER_AUTO;
     m.attr("TRILATERAL_MESH_SOLVER_CLOSED_FORM") = (int)tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM;
+    m.attr("TRILATERAL_MESH_SOLVER_LEAST_SQUARES") = (int)tri::TRILATERAL_MESH_SOLVER_LEAST_SQUARES;
     m.attr("TRILATERAL_MESH_SOLVER_CERES") = (int)tri::TRILATERAL_MESH_SOLVER_CERES;
 
     // ---- Parameter structures (CV_EXPORTS_W_SIMPLE: plain fields) ------------------------------
@@ -401,6 +402,7 @@ PYBIND11_MODULE(_opencv_trilateral, m)
         .def_readwrite("solver", &tri::TrilateralMeshParams::solver)
         .def_readwrite("fitNormalWeight", &tri::TrilateralMeshParams::fitNormalWeight)
         .def_readwrite("fitTangentWeight", &tri::TrilateralMeshParams::fitTangentWeight)
+        .def_readwrite("fitMembraneWeight", &tri::TrilateralMeshParams::fitMembraneWeight)
         .def_readwrite("meanEdgeLength", &tri::TrilateralMeshParams::meanEdgeLength)
         .def_readwrite("normalSpread", &tri::TrilateralMeshParams::normalSpread)
         .def_readwrite("normalNoise", &tri::TrilateralMeshParams::normalNoise)
@@ -418,7 +420,9 @@ PYBIND11_MODULE(_opencv_trilateral, m)
         .def_readwrite("zeroAreaFaces", &tri::TrilateralMeshStatistics::zeroAreaFaces)
         .def_readwrite("isolatedVertices", &tri::TrilateralMeshStatistics::isolatedVertices)
         .def_readwrite("relaxedVertices", &tri::TrilateralMeshStatistics::relaxedVertices)
-        .def_readwrite("guardedVertices", &tri::TrilateralMeshStatistics::guardedVertices);
+        .def_readwrite("guardedVertices", &tri::TrilateralMeshStatistics::guardedVertices)
+        .def_readwrite("passes", &tri::TrilateralMeshStatistics::passes)
+        .def_readwrite("solverIterations", &tri::TrilateralMeshStatistics::solverIterations);
 
     // ---- cv::Algorithm and cv::Tonemap ---------------------------------------------------------
     py::class_<cv::Algorithm, std::shared_ptr<cv::Algorithm>>(m, "Algorithm")
@@ -507,8 +511,11 @@ PYBIND11_MODULE(_opencv_trilateral, m)
     defProperty(tonemapTri, "getBeta", &TT::getBeta, "setBeta", &TT::setBeta, "beta");
     defProperty(tonemapTri, "getSigmaRange", &TT::getSigmaRange, "setSigmaRange", &TT::setSigmaRange, "sigmaRange");
     defProperty(tonemapTri, "getBaseFilter", &TT::getBaseFilter, "setBaseFilter", &TT::setBaseFilter, "baseFilter");
+    defProperty(tonemapTri, "getReductionFactor", &TT::getReductionFactor, "setReductionFactor", &TT::setReductionFactor,
+                "reductionFactor");
     defOutput(tonemapTri, "getBaseLayer", &TT::getBaseLayer, "base");
     tonemapTri.def("getUsedSigmaSpace", &TT::getUsedSigmaSpace, "getUsedSigmaSpace() -> retval");
+    tonemapTri.def("getUsedReductionFactor", &TT::getUsedReductionFactor, "getUsedReductionFactor() -> retval");
     tonemapTri.def("getStageTimes", [](const TT& t) {
         std::vector<cv::String> names;
         std::vector<double> ms;
@@ -575,6 +582,7 @@ PYBIND11_MODULE(_opencv_trilateral, m)
     defProperty(mesh, "getSigmaDistance", &TM::getSigmaDistance, "setSigmaDistance", &TM::setSigmaDistance, "sigmaDistance");
     defProperty(mesh, "getFitNormalWeight", &TM::getFitNormalWeight, "setFitNormalWeight", &TM::setFitNormalWeight, "weight");
     defProperty(mesh, "getFitTangentWeight", &TM::getFitTangentWeight, "setFitTangentWeight", &TM::setFitTangentWeight, "weight");
+    defProperty(mesh, "getFitMembraneWeight", &TM::getFitMembraneWeight, "setFitMembraneWeight", &TM::setFitMembraneWeight, "weight");
     mesh.def("getUsedParams", &TM::getUsedParams, "getUsedParams() -> retval");
     mesh.def("getStatistics", &TM::getStatistics, "getStatistics() -> retval");
     defOutput(mesh, "getRegionSize", &TM::getRegionSize, "regionSize");

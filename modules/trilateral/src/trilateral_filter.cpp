@@ -10,6 +10,7 @@
 #include "fast_filter.hpp"
 #include "ocl_filter.hpp"
 #include "window.hpp"
+#include "algorithm_io.hpp"
 
 #include "opencv2/core/ocl.hpp"
 
@@ -414,18 +415,17 @@ public:
 
     void read(const FileNode& fn) CV_OVERRIDE
     {
-        checkStoredName(fn, getDefaultName(), "TrilateralFilter");
-        // Through the setters, so that a bad file is reported like a bad argument.
-        setSigmaSpace((double)fn["sigmaSpace"]);
-        setBeta((double)fn["beta"]);
-        setTuning((int)fn["tuning"]);
-        setSigmaGradient((double)fn["sigmaGradient"]);
-        setRegionThreshold((double)fn["regionThreshold"]);
-        setSigmaRange((double)fn["sigmaRange"]);
-        setMaxRegionLevel(fn["maxRegionLevel"].empty() ? -1 : (int)fn["maxRegionLevel"]);
-        // Absent from files written before the fast and tiled modes: their defaults.
-        setFast(!fn["fast"].empty() && (int)fn["fast"] != 0);
-        setTileSize(fn["tileSize"].empty() ? 0 : (int)fn["tileSize"]);
+        impl::checkAlgorithmName(fn, getDefaultName());
+        impl::readParam(fn, "sigmaSpace", this, &TrilateralFilter::setSigmaSpace);
+        impl::readParam(fn, "beta", this, &TrilateralFilter::setBeta);
+        impl::readParam(fn, "tuning", this, &TrilateralFilter::setTuning);
+        impl::readParam(fn, "sigmaGradient", this, &TrilateralFilter::setSigmaGradient);
+        impl::readParam(fn, "regionThreshold", this, &TrilateralFilter::setRegionThreshold);
+        impl::readParam(fn, "sigmaRange", this, &TrilateralFilter::setSigmaRange);
+        impl::readParam(fn, "maxRegionLevel", this, &TrilateralFilter::setMaxRegionLevel);
+        impl::readParam(fn, "tileSize", this, &TrilateralFilter::setTileSize);
+        if (!fn["fast"].empty())   // written as an int
+            setFast((int)fn["fast"] != 0);
     }
 
     // A valid FileStorage key, so that Algorithm::save() works (it writes the object under this name).

@@ -124,13 +124,15 @@ TEST(Trilateral_Algorithm, write_read_round_trip)
     EXPECT_TRUE(g->getFast());
     EXPECT_EQ(g->getTileSize(), 300);
     EXPECT_EQ(g->getDefaultName(), "opencv_trilateral_TrilateralFilter");
-    // A file written before the fast and tiled modes reads as their defaults.
+    // A file written before the fast and tiled modes leaves them at the defaults of a new filter.
     FileStorage old("%YAML:1.0\nf: { name: opencv_trilateral_TrilateralFilter, sigmaSpace: 2., beta: 0.15, "
                     "tuning: 1, sigmaGradient: 0., regionThreshold: 0., sigmaRange: 0., maxRegionLevel: -1 }\n",
                     FileStorage::READ | FileStorage::MEMORY);
-    g->read(old["f"]);
-    EXPECT_FALSE(g->getFast());
-    EXPECT_EQ(g->getTileSize(), 0);
+    Ptr<TrilateralFilter> h = createTrilateralFilter();
+    h->read(old["f"]);
+    EXPECT_EQ(h->getSigmaSpace(), 2.0);
+    EXPECT_FALSE(h->getFast());
+    EXPECT_EQ(h->getTileSize(), 0);
 }
 
 TEST(Trilateral_Algorithm, noise_estimate)
