@@ -7,6 +7,8 @@
 
 #include "test_precomp.hpp"
 
+#include <iostream>
+
 namespace opencv_test { namespace {
 
 const int kNoiseAware = TRILATERAL_TUNING_NOISE_AWARE;
@@ -117,11 +119,11 @@ TEST(Trilateral_Fast, close_to_the_exact_filter)
 {
     // Noisy tilted planes with steps: the fast result stays close to the exact one and removes
     // the noise nearly as well. Where the noise is large against the steps (0.03 against 0.25:
-    // the noise floors keep the regions across the steps) the two differ more: 39 dB at sigma 6,
-    // 35 dB at sigma 12 (doc/fast_mode.md).
+    // the noise floors keep the regions across the steps) the two differ more (doc/fast_mode.md;
+    // the figures are printed).
     struct Case { double noise, sigma, psnr, worse; };
     for (const Case& c : {Case{0.01, 3.0, 45, 1.2}, Case{0.01, 6.0, 45, 1.25}, Case{0.01, 12.0, 45, 1.25},
-                          Case{0.03, 3.0, 40, 1.1}, Case{0.03, 6.0, 38, 1.15}})
+                          Case{0.03, 3.0, 40, 1.1}, Case{0.03, 6.0, 38, 1.15}, Case{0.03, 12.0, 33, 1.3}})
     {
         SCOPED_TRACE(cv::format("noise %g sigma %g", c.noise, c.sigma));
         Mat clean, noisy;
@@ -131,7 +133,11 @@ TEST(Trilateral_Fast, close_to_the_exact_filter)
         fastFilter(noisy, fast, c.sigma);
         double mn, mx;
         minMaxLoc(exact, &mn, &mx);
-        EXPECT_GE(20 * std::log10((mx - mn) / rmse(fast, exact)), c.psnr);
+        const double psnr = 20 * std::log10((mx - mn) / rmse(fast, exact));
+        std::cout << cv::format("noise %.2f sigma %4.1f: PSNR fast vs exact %.1f dB, RMSE to clean: fast %.4f, "
+                                "exact %.4f, input %.4f\n", c.noise, c.sigma, psnr, rmse(fast, clean),
+                                rmse(exact, clean), rmse(noisy, clean));
+        EXPECT_GE(psnr, c.psnr);
         EXPECT_LT(rmse(fast, clean), c.worse * rmse(exact, clean));
         EXPECT_LT(rmse(fast, clean), 0.75 * rmse(noisy, clean));
     }

@@ -133,7 +133,8 @@ of the signal size; the result is identical to the untiled one. See TrilateralFi
 
 **Memory.** Untiled, the extra memory peaks at about 25 bytes per sample for one CV_32F channel
 of an image and 60 for three (the planar signal, the gradient, \f$G_\theta\f$ and two levels of
-the min-max stack), whatever sigmaSpace.
+the min-max stack), whatever sigmaSpace; the fast mode adds about 15 per channel (box moments).
+A 16-megapixel CV_32FC1 image takes 384 MiB (fast: 613 MiB); tiles of 1024 take about 40 MiB.
 
 **OpenCL.** With cv::UMat for src and dst, a 2-D CV_8U, CV_16U or CV_32F image of 1 to 4
 channels is filtered by OpenCL kernels where cv::ocl::useOpenCL() is true (the exact and the
@@ -234,10 +235,15 @@ public:
     filter, and a region of half-width 1 is filtered exactly. Elsewhere the cells sample the
     texture like a filter with fewer taps, and the region test, which is sensitive to small
     changes of \f$G_\theta\f$, moves some samples across a stack level. Measured against the exact
-    filter on the log luminance of 13 HDR photographs (doc/fast_mode.md), the PSNR is 44 dB or
-    more at sigmaSpace 4, 8 and 16; the fast result differs from the exact one by 15-55% of the
-    exact filter's own change, about what a 5% change of \f$\sigma_{s\theta}\f$ or R does to the
-    exact filter. Near the border a cell is counted whole or not at all. */
+    filter on the log luminance of 13 HDR photographs (@ref trilateral_fast_mode), the PSNR is
+    44.5 dB or more at sigmaSpace 4, 8 and 16 (50 dB or more on the 6 not used to choose the
+    cells), but the fast result misses 15-54% of the exact filter's own change (the unfiltered
+    input itself scores 36-57 dB there): a cheaper filter of the same family rather than the
+    exact filter to rounding. Near the border a cell is counted whole or not at all.
+
+    **Speed and memory.** At sigmaSpace 8 on 1024x768 CV_32FC1 it ran about 7.5 times faster
+    than the exact filter and 5 times faster than cv::bilateralFilter with the same window; it
+    needs about 40 bytes of extra memory per sample of one CV_32F channel (the exact filter 25). */
     CV_WRAP virtual bool getFast() const = 0;
     /** @copybrief getFast @see getFast */
     CV_WRAP virtual void setFast(bool fast) = 0;
@@ -245,7 +251,8 @@ public:
 
     With tileSize > 0 and a signal longer than tileSize along some axis, the signal is filtered in
     tiles of tileSize samples along every spatial axis (smaller at the end of an axis), one after
-    the other, each with a halo of 2 windowRadius + 1 samples: the extra memory is that of one
+    the other, each with a halo of 2 windowRadius + 1 samples (more in the fast mode, by the
+    reach of its gradient boxes): the extra memory is that of one
     tile with its halo, and the result equals the untiled one exactly. The parameters are derived
     once for the whole signal, in a first pass over tiles with a halo of sigmaSpace + 1 samples
     that yields the same noise estimate and gradient spread as the untiled filter. The tiled mode
