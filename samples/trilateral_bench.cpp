@@ -23,6 +23,7 @@
 #include "sample_utils.hpp"
 
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -196,8 +197,9 @@ int scaling(const sample::ArgParser& parser)
     const std::vector<double> sizes = numberList(parser.get<std::string>("sizes"), "--sizes");
     const int threads = cv::getNumThreads();
     std::cout << "# CV_32FC1 synthetic scene, sigma " << sigma << ", median of " << repeat
-              << " runs; ns per pixel with 1 and " << threads << " threads\n"
-              << "megapixels  width  height  ns_per_px_1  ns_per_px_" << threads << "  speedup\n";
+              << " runs; wall-clock ns per pixel with 1 and " << threads << " threads, and the process's CPU"
+              << " time per pixel with 1 thread (what other processes' load does not inflate)\n"
+              << "megapixels  width  height  ns_per_px_1  ns_per_px_" << threads << "  speedup  cpu_ns_per_px_1\n";
     for (double mp : sizes)
     {
         const cv::Size size = sizeFor(mp);
@@ -205,20 +207,23 @@ int scaling(const sample::ArgParser& parser)
         cv::Mat dst(size, CV_32FC1);
         const double px = (double)size.area();
         // Interleaved runs with one and all threads, so that a change of load hits both.
-        std::vector<double> t1, tn;
+        std::vector<double> t1, tn, c1;
         for (int i = 0; i < repeat; i++)
         {
             cv::setNumThreads(1);
+            const std::clock_t c0 = std::clock();
             t1.push_back(sample::medianTimeMs([&] { cv::trilateral::trilateralFilter(src, dst, sigma); }, 1));
+            c1.push_back((std::clock() - c0) * 1000.0 / CLOCKS_PER_SEC);
             cv::setNumThreads(threads);
             tn.push_back(sample::medianTimeMs([&] { cv::trilateral::trilateralFilter(src, dst, sigma); }, 1));
         }
         std::sort(t1.begin(), t1.end());
         std::sort(tn.begin(), tn.end());
+        std::sort(c1.begin(), c1.end());
         const double a = t1[t1.size() / 2], b = tn[tn.size() / 2];
         std::cout << std::fixed << std::setprecision(2) << std::setw(10) << px / 1e6 << std::setw(7) << size.width
                   << std::setw(8) << size.height << std::setw(13) << a * 1e6 / px << std::setw(13) << b * 1e6 / px
-                  << std::setw(9) << a / b << "\n";
+                  << std::setw(9) << a / b << std::setw(17) << c1[c1.size() / 2] * 1e6 / px << std::endl;
     }
     return 0;
 }
