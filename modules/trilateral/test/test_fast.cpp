@@ -121,9 +121,12 @@ TEST(Trilateral_Fast, close_to_the_exact_filter)
     // the noise nearly as well. Where the noise is large against the steps (0.03 against 0.25:
     // the noise floors keep the regions across the steps) the two differ more (doc/fast_mode.md;
     // the figures are printed).
-    struct Case { double noise, sigma, psnr, worse; };
-    for (const Case& c : {Case{0.01, 3.0, 45, 1.2}, Case{0.01, 6.0, 45, 1.25}, Case{0.01, 12.0, 45, 1.25},
-                          Case{0.03, 3.0, 40, 1.1}, Case{0.03, 6.0, 38, 1.15}, Case{0.03, 12.0, 33, 1.3}})
+    // At noise 0.03 and sigma 12 the regions stop at the steps' noise floors and the exact filter
+    // itself removes only a quarter of the noise.
+    struct Case { double noise, sigma, psnr, worse, denoised; };
+    for (const Case& c : {Case{0.01, 3.0, 45, 1.2, 0.75}, Case{0.01, 6.0, 45, 1.25, 0.75},
+                          Case{0.01, 12.0, 45, 1.25, 0.75}, Case{0.03, 3.0, 40, 1.1, 0.75},
+                          Case{0.03, 6.0, 38, 1.15, 0.75}, Case{0.03, 12.0, 33, 1.3, 0.95}})
     {
         SCOPED_TRACE(cv::format("noise %g sigma %g", c.noise, c.sigma));
         Mat clean, noisy;
@@ -139,7 +142,7 @@ TEST(Trilateral_Fast, close_to_the_exact_filter)
                                 rmse(exact, clean), rmse(noisy, clean));
         EXPECT_GE(psnr, c.psnr);
         EXPECT_LT(rmse(fast, clean), c.worse * rmse(exact, clean));
-        EXPECT_LT(rmse(fast, clean), 0.75 * rmse(noisy, clean));
+        EXPECT_LT(rmse(fast, clean), c.denoised * rmse(noisy, clean));
     }
 }
 
