@@ -144,12 +144,12 @@ __kernel void smooth_taps(__global const float* g, __global const float* valid, 
         if (yy < 0 || yy >= H)
             continue;
         const int nrow = yy * W, xx0 = x0 + tdx[t];
-        floatV nb[K];
+        // The neighbour's gradient is loaded twice (from cache) rather than kept: with several
+        // channels K more live vectors spill the registers of a CPU device.
         floatV d2 = (floatV)(0.0f);
         for (int k = 0; k < K; k++)
         {
-            nb[k] = loadV(g + k * n, nrow, xx0, W);
-            const floatV e = nb[k] - cen[k];
+            const floatV e = loadV(g + k * n, nrow, xx0, W) - cen[k];
             d2 += e * e;
         }
         floatV w;
@@ -159,7 +159,7 @@ __kernel void smooth_taps(__global const float* g, __global const float* valid, 
             w = tw[t] * expNegV(-0.5f * d2 * invS2) * loadV(valid, nrow, xx0, W);
         sumW += w;
         for (int k = 0; k < K; k++)
-            acc[k] += w * nb[k];
+            acc[k] += w * loadV(g + k * n, nrow, xx0, W);
     }
     storeV(sumW, sums, row, x0, W);
     for (int k = 0; k < K; k++)
@@ -391,22 +391,27 @@ __kernel void detail(__global const float* I, __global const float* G, __global 
             continue;
         const int nrow = yy * W, xx0 = x0 + tdx[t];
         const float zx = (float)tdx[t], zy = (float)tdy[t];
-        floatV det[C];
+        // The details are computed twice rather than kept (see smooth_taps).
         floatV d2 = (floatV)(0.0f);
         for (int c = 0; c < C; c++)
         {
             floatV p = cen[c];
             p += gx[c] * zx;
             p += gy[c] * zy;
-            det[c] = loadV(I + c * n, nrow, xx0, W) - p;
-            d2 += det[c] * det[c];
+            const floatV det = loadV(I + c * n, nrow, xx0, W) - p;
+            d2 += det * det;
         }
         floatV w = tw[t] * expNegV(d2 * negInv);
         w = select((floatV)(0.0f), w, rad >= tcheb[t]);
         w *= loadV(valid, nrow, xx0, W);
         sumW += w;
         for (int c = 0; c < C; c++)
-            acc[c] += w * det[c];
+        {
+            floatV p = cen[c];
+            p += gx[c] * zx;
+            p += gy[c] * zy;
+            acc[c] += w * (loadV(I + c * n, nrow, xx0, W) - p);
+        }
     }
     for (int c = 0; c < C; c++)
     {
