@@ -279,7 +279,8 @@ int run(int argc, char** argv)
               << "  first iteration: sigmaNormal " << p.sigmaNormal << ", R " << p.regionThreshold
               << ", sigmaNormalRange " << p.sigmaNormalRange << ", sigmaDistance " << p.sigmaDistance
               << " (normal spread " << p.normalSpread << ", noise " << p.normalNoise << " / " << p.distanceNoise << ")\n"
-              << "  passes run " << f->getStatistics().passes << ", solver iterations " << f->getStatistics().solverIterations << "\n"
+              << "  impulses removed " << f->getStatistics().impulseVertices
+              << ", passes run " << f->getStatistics().passes << ", solver iterations " << f->getStatistics().solverIterations << "\n"
               << "  filtered in " << ms << " ms; vertices moved along the surface to unfold faces "
               << f->getStatistics().relaxedVertices << ", moved back by the fold-over safeguard "
               << f->getStatistics().guardedVertices << "\n";

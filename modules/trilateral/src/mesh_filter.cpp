@@ -16,7 +16,7 @@ namespace trilateral {
 
 TrilateralMeshStatistics::TrilateralMeshStatistics()
     : vertices(0), faces(0), edges(0), boundaryEdges(0), nonManifoldEdges(0), repeatedIndexFaces(0),
-      duplicateFaces(0), zeroAreaFaces(0), isolatedVertices(0), relaxedVertices(0), guardedVertices(0), passes(0),
+      duplicateFaces(0), zeroAreaFaces(0), isolatedVertices(0), impulseVertices(0), relaxedVertices(0), guardedVertices(0), passes(0),
       solverIterations(0)
 {
 }
@@ -80,6 +80,18 @@ void loadNormals(InputArray normals, int n, const char* name, std::vector<Vec3d>
         const double len = norm(v);
         v = len > 0 ? v * (1.0 / len) : Vec3d();
     }
+}
+
+/** Step 0: impulses removed from the input positions (see removeImpulses); the filter then
+treats the result as its input. Returns the number of vertices moved. */
+int removeInputImpulses(Input& in)
+{
+    std::vector<double> edge;
+    vertexEdgeLengths(in.topo, in.X, edge);
+    const int n = removeImpulses(in.topo, in.X, edge);
+    if (n > 0)
+        computeFaceGeometry(in.topo, in.X, in.geom);
+    return n;
 }
 
 //! What one call of the filter is asked to do.
@@ -170,6 +182,7 @@ TrilateralMeshParams deriveForMesh(const Input& in, const std::vector<Vec3d>& N,
     m.spread = sigma > 0 ? normalSpread(t, in.X, N, atVertex) : 0.0;
     m.noise = positionNoise(t, in.X, N, edge);
     m.tangentNoise = tangentNoise(t, in.X, N, edge);
+    m.normalVariation = normalVariation(t, in.geom);
     const TrilateralMeshParams p = deriveParams(m, s.sigmaSpace, s.beta, s.tuning, solver, s.iterations, s.overrides);
     scaleRanges(p, atVertex, atFace);
     return p;
@@ -365,6 +378,8 @@ Outcome run(InputArray vertices, InputArray faces, OutputArray dst, InputArray n
         releaseOutputs(dst, dstNormals);
         return out;
     }
+    if (s.tuning == TRILATERAL_TUNING_NOISE_AWARE)
+        out.stats.impulseVertices = removeInputImpulses(in);
     PassState st;
     st.X = in.X;
     st.g = in.geom;
@@ -738,6 +753,20 @@ double estimateMeshNoise(InputArray vertices, InputArray faces)
     std::vector<double> edge;
     vertexEdgeLengths(in.topo, in.X, edge);
     return positionNoise(in.topo, in.X, N, edge);
+}
+
+int removeMeshImpulses(InputArray vertices, InputArray faces, OutputArray dst)
+{
+    Input in;
+    loadMesh(vertices, faces, in);
+    if (in.X.empty())
+    {
+        dst.release();
+        return 0;
+    }
+    const int n = removeInputImpulses(in);
+    writePoints(in.X, in.like, dst);
+    return n;
 }
 
 } // namespace stages

@@ -46,8 +46,8 @@ void vertexEdgeLengths(const Topology& t, const std::vector<Vec3d>& X, std::vect
     }
 }
 
-void noiseResiduals(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
-                    const std::vector<double>& edge, std::vector<double>& along, std::vector<double>& across)
+void vertexResiduals(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                     const std::vector<double>& edge, std::vector<Residual>& out)
 {
     const int nv = t.numVertices;
     const Adjacency& A = t.vertexVertices;
@@ -66,8 +66,7 @@ void noiseResiduals(const Topology& t, const std::vector<Vec3d>& X, const std::v
             c += X[*u];
         offset[v] = X[v] - c * (1.0 / A.count(v));
     }
-    along.assign(nv, -1.0);
-    across.assign(nv, -1.0);
+    out.assign(nv, Residual());
     parallel_for_(Range(0, nv), [&](const Range& range) {
         // Row v of (I - A)^2 = I - 2 A + A^2, accumulated over the two rings of v.
         std::vector<double> row(nv, 0.0);
@@ -108,11 +107,28 @@ void noiseResiduals(const Topology& t, const std::vector<Vec3d>& X, const std::v
             if (!(g2 > 0))
                 continue;
             const Vec3d r = offset[v] - mean * av, n = N[v];
-            const double rn = r.dot(n), scale = 1.0 / (std::sqrt(g2) * edge[v]);
-            along[v] = std::abs(rn) * scale;
-            across[v] = norm(r - n * rn) * scale;
+            Residual& o = out[v];
+            o.along = r.dot(n);
+            o.scale = std::sqrt(g2) * edge[v];
+            o.across = norm(r - n * o.along) / o.scale;
+            o.r = r;
         }
     }, stripesFor(nv));
+}
+
+void noiseResiduals(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                    const std::vector<double>& edge, std::vector<double>& along, std::vector<double>& across)
+{
+    std::vector<Residual> r;
+    vertexResiduals(t, X, N, edge, r);
+    along.assign(r.size(), -1.0);
+    across.assign(r.size(), -1.0);
+    for (size_t v = 0; v < r.size(); v++)
+        if (r[v].scale > 0)
+        {
+            along[v] = std::abs(r[v].along) / r[v].scale;
+            across[v] = r[v].across;
+        }
 }
 
 double positionNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
@@ -136,6 +152,22 @@ double tangentNoise(const Topology& t, const std::vector<Vec3d>& X, const std::v
             d.push_back(x);
     // The median of the length of a 2-D Gaussian vector is 1.1774 times its deviation per axis.
     return median(d) / 1.1774;
+}
+
+double normalVariation(const Topology& t, const FaceGeometry& g)
+{
+    std::vector<double> d;
+    d.reserve(t.edgeList.size());
+    const int nf = (int)t.faces.size();
+    for (int f = 0; f < nf; f++)
+    {
+        if (!g.valid[f])
+            continue;
+        for (const int* q = t.faceFaces.begin(f); q != t.faceFaces.end(f); ++q)
+            if (*q > f && g.valid[*q])
+                d.push_back(std::sqrt(dist2(g.normal[f], g.normal[*q])));
+    }
+    return median(d);
 }
 
 double normalSpread(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
@@ -182,6 +214,13 @@ double normalSpread(const Topology& t, const std::vector<Vec3d>& X, const std::v
     return 2.0 * std::sqrt(far2);
 }
 
+double noiseToRemove(const MeshMeasures& m)
+{
+    // What a clean tessellation reads as noise (its sampling, its fine detail) is not removed: the
+    // variances subtract.
+    return std::sqrt(std::max(0.0, m.noise * m.noise - kDetailNoise * kDetailNoise));
+}
+
 void setRanges(TrilateralMeshParams& p, double beta, int tuning, double noise, const TrilateralMeshParams& o)
 {
     const bool noiseAware = tuning == TRILATERAL_TUNING_NOISE_AWARE;
@@ -214,15 +253,16 @@ TrilateralMeshParams deriveParams(const MeshMeasures& m, double sigmaSpace, doub
     const bool leastSquares = solver == TRILATERAL_MESH_SOLVER_LEAST_SQUARES;
     p.iterations = iterations >= 0 ? iterations : leastSquares ? kLeastSquaresPasses : kClosedFormPasses;
     // The noise floor keeps the derivation finite on a noise-free mesh.
-    const double noise = std::max(m.noise, kNoiseFloor);
+    const double removed = noiseToRemove(m);
+    const double noise = std::max(removed, kNoiseFloor);
     p.distanceNoise = noiseAware ? m.noise * m.meanEdge : 0.0;
     p.normalNoise = noiseAware ? kNormalNoisePerNoise * m.noise : 0.0;
-    setRanges(p, beta, tuning, m.noise, o);
+    setRanges(p, beta, tuning, removed, o);
     // The fit trusts the input positions in inverse proportion to the noise variance.
     // Across the normal, the noise is at most what the offsets across the normals show, and at most
     // the noise along them (isotropic noise): on a mesh with noise along its normals only, the
     // irregular sampling of the surface is not taken for noise.
-    const double across = std::max(std::min(m.tangentNoise, m.noise), kNoiseFloor);
+    const double across = std::max(std::min(m.tangentNoise, removed), kNoiseFloor);
     const double trust = noiseAware ? (kReferenceNoise / noise) * (kReferenceNoise / noise) : 1.0;
     const double trustAcross = noiseAware ? (kReferenceNoise / across) * (kReferenceNoise / across) : 1.0;
     p.fitNormalWeight = o.fitNormalWeight > 0 ? o.fitNormalWeight : kFitNormalWeight * trust;

@@ -128,6 +128,34 @@ median absolute deviation). */
 double positionNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
                      const std::vector<double>& edge);
 
+//! The second difference of a vertex position (see positionNoise), for the noise estimates and
+//! the impulse removal. scale is 0 where it is not defined.
+struct Residual
+{
+    double along = 0;   //!< r_v . N_v, a length
+    double across = 0;  //!< |r_v - (r_v . N_v) N_v| / scale
+    double scale = 0;   //!< norm_v l_v: the deviation of r_v . N_v for noise of one local edge
+    Vec3d r;            //!< the residual vector
+};
+
+//! The residuals r_v of positionNoise at every vertex (interior vertices of interior neighbours).
+void vertexResiduals(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                     const std::vector<double>& edge, std::vector<Residual>& out);
+
+/** Impulse removal: a vertex whose residual along its normal exceeds kImpulseThreshold times the
+mesh's noise (positionNoise, at least kNoiseFloor) and is the largest around it is taken for an
+impulse when the residuals around it are those an impulse at it alone would cause: an impulse h
+along N_v gives every vertex w the residual h (I - A)^2_wv N_v, and the residuals of v's two rings
+(v and its neighbours) must follow that pattern to kImpulseFit of their energy (a vertex of a crease or a ridge has
+neighbours along it whose residuals have its sign, where an impulse's are of the opposite sign).
+It is moved by -h N_v, h fitted to the pattern. kImpulseRounds rounds, each on the positions the
+last one left. Returns the number of vertices moved. */
+int removeImpulses(const Topology& t, std::vector<Vec3d>& X, const std::vector<double>& edge);
+
+//! The median difference |n_f - n_g| of the normals of adjacent valid faces: how much the
+//! tessellation's normals vary from face to face, shape and noise together.
+double normalVariation(const Topology& t, const FaceGeometry& g);
+
 //! Per vertex, |r_v| / (norm_v l_v) of positionNoise (along the normal) and the same for the
 //! component of the vector residual across the normal; -1 where not defined.
 void noiseResiduals(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
@@ -152,6 +180,10 @@ const double kFitNormalWeight = 0.3;
 const double kFitTangentWeight = 1.0;
 const double kMembraneWeight = 4.0;         //!< weight of the tangential membrane term of the fit
 const int kLeastSquaresPasses = 4, kClosedFormPasses = 2;
+const double kImpulseThreshold = 4.0;       //!< an impulse's residual, in deviations of the noise
+const double kImpulseFit = 0.7;             //!< share of the residual energy an impulse's pattern must explain
+const double kDetailNoise = 0.03;           //!< noise a clean tessellation reads, in edges: not removed
+const int kImpulseRounds = 3;
 const double kConvergence = 1e-3;           //!< a pass moving no vertex by more edges than this ends the passes
 const double kFitTolerance = 1e-3;          //!< relative (preconditioned) residual of the fit
 
@@ -168,7 +200,12 @@ struct MeshMeasures
     double spread = 0;      //!< normalSpread
     double noise = 0;       //!< positionNoise, in local edge lengths
     double tangentNoise = 0;    //!< tangentNoise, in local edge lengths
+    double normalVariation = 0; //!< normalVariation of the input
 };
+
+/** The noise the defaults remove, in local edge lengths: sqrt(noise^2 - kDetailNoise^2), the
+estimate less what a clean tessellation reads as noise (see TrilateralMeshParams); 0 below it. */
+double noiseToRemove(const MeshMeasures& m);
 
 //! The range parameters of @p p (sigmaNormal, regionThreshold, sigmaNormalRange, sigmaDistance)
 //! for a noise level (in local edge lengths); overrides (> 0) win.

@@ -137,6 +137,8 @@ TEST(TrilateralMeshBadInput, bad_parameters)
     badFaces.at<int>(2, 1) = m.V.rows;
     EXPECT_THROW(stages::estimateMeshNoise(m.V, badFaces), cv::Exception);
     EXPECT_THROW(stages::estimateMeshNoise(m.V.reshape(1, 1), m.F), cv::Exception);
+    EXPECT_THROW(stages::removeMeshImpulses(m.V, badFaces, out), cv::Exception);
+    EXPECT_THROW(stages::removeMeshImpulses(m.V.reshape(1, 1), m.F, out), cv::Exception);
     TrilateralMeshParams q = stages::deriveMeshParams(m.V, m.F);
     q.fitMembraneWeight = -1;
     EXPECT_THROW(stages::fitMeshToFaceNormals(m.V, m.F, Mat::zeros(m.F.rows, 3, CV_64F), m.V, out, q), cv::Exception);

@@ -13,17 +13,11 @@ namespace opencv_test { namespace {
 
 using namespace mesh_test;
 
-/** The output's mean normal error against the input's. Noise along the normals and in random
-directions: no worse. Impulsive noise this light (5 % of the vertices moved by 0.05 edge lengths)
-leaves an input within half a degree of the truth, closer than what the filter's own bias on a
-clean mesh allows for (up to 0.5 degree on the evaluation's CAD meshes): there the bound is that
-of a clean mesh, 1 degree. */
-void expectNoWorse(double output, double input, NoiseKind kind)
+/** The output's mean normal error against the input's, for every kind of noise: no worse. The
+bound is the input, not an earlier output of the filter. */
+void expectNoWorse(double output, double input)
 {
-    if (kind == NOISE_IMPULSIVE)
-        EXPECT_LT(output, 1.0) << "input " << input;
-    else
-        EXPECT_LE(output, input);
+    EXPECT_LE(output, input);
 }
 
 //! A fine torus: about 0.1 of its tube radius per edge, 4000 faces.
@@ -113,11 +107,12 @@ TEST(TrilateralMeshNoise, never_worse_than_the_input_on_procedural_meshes)
         EXPECT_LT(meanNormalError(out, clean), 1.0);
         EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
         for (NoiseKind kind : {NOISE_ALONG_NORMALS, NOISE_RANDOM_DIRECTIONS, NOISE_IMPULSIVE})
+        for (double level : {0.05, 0.1})
         {
-            SCOPED_TRACE(kind);
-            const Mesh noisy = addNoise(clean, kind, 0.05, 17 + kind);
+            SCOPED_TRACE(cv::format("noise kind %d, level %g", (int)kind, level));
+            const Mesh noisy = addNoise(clean, kind, level, 17 + kind);
             trilateralMeshFilter(noisy.V, noisy.F, out.V);
-            expectNoWorse(meanNormalError(out, clean), meanNormalError(noisy, clean), kind);
+            expectNoWorse(meanNormalError(out, clean), meanNormalError(noisy, clean));
         }
     }
 }
@@ -144,15 +139,58 @@ TEST(TrilateralMeshNoise, never_worse_than_the_input_on_the_evaluation_meshes)
         EXPECT_LT(meanNormalError(out, clean), 1.0);
         EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
         for (NoiseKind kind : {NOISE_ALONG_NORMALS, NOISE_RANDOM_DIRECTIONS, NOISE_IMPULSIVE})
+        for (double level : {0.05, 0.1})
         {
-            SCOPED_TRACE(kind);
-            const Mesh noisy = addNoise(clean, kind, 0.05, 29 + kind);
+            SCOPED_TRACE(cv::format("noise kind %d, level %g", (int)kind, level));
+            const Mesh noisy = addNoise(clean, kind, level, 29 + kind);
             trilateralMeshFilter(noisy.V, noisy.F, out.V);
-            expectNoWorse(meanNormalError(out, clean), meanNormalError(noisy, clean), kind);
+            expectNoWorse(meanNormalError(out, clean), meanNormalError(noisy, clean));
         }
     }
     if (tested == 0)
         GTEST_SKIP() << "no clean mesh in " << dir << "/data/mesh";
+}
+
+// Impulses (a few vertices displaced alone along their normal) are taken back onto the surface of
+// their neighbours; the vertices of a clean mesh, creases and corners included, stay.
+TEST(TrilateralMeshNoise, impulses_are_removed_and_creases_kept)
+{
+    const Mesh torus = fineTorus();
+    const double edge = meanEdge(torus);
+    const std::vector<Vec3d> vn = areaNormals(torus);
+    Mesh spiked{torus.V.clone(), torus.F};
+    RNG rng(5);
+    std::vector<int> spikes;
+    for (int i = 0; i < torus.V.rows; i += 37)
+    {
+        const double h = (rng.uniform(0, 2) ? 1 : -1) * rng.uniform(0.2, 1.0) * edge;
+        for (int k = 0; k < 3; k++)
+            spiked.V.at<double>(i, k) += h * vn[i][k];
+        spikes.push_back(i);
+    }
+    Mat out;
+    EXPECT_EQ(stages::removeMeshImpulses(spiked.V, spiked.F, out), (int)spikes.size());
+    for (int i : spikes)
+        EXPECT_LT(cv::norm(rowOf(out, i) - rowOf(torus.V, i)), 0.05 * edge) << "vertex " << i;
+    double far = 0;
+    for (int i = 0; i < torus.V.rows; i++)
+        far = std::max(far, cv::norm(rowOf(out, i) - rowOf(torus.V, i)));
+    EXPECT_LT(far, 0.05 * edge);
+    // The filter starts from that: its output is closer to the torus than the spiked input.
+    Mesh filtered{Mat(), torus.F};
+    Ptr<TrilateralMeshFilter> f = createTrilateralMeshFilter();
+    f->filter(spiked.V, spiked.F, filtered.V);
+    EXPECT_EQ(f->getStatistics().impulseVertices, (int)spikes.size());
+    EXPECT_LT(meanNormalError(filtered, torus), 0.25 * meanNormalError(spiked, torus));
+
+    for (const Mesh& clean : {makeCube(12), makeRidge(12, 60), torus})
+    {
+        Mat same;
+        EXPECT_EQ(stages::removeMeshImpulses(clean.V, clean.F, same), 0);
+        EXPECT_EQ(cvtest::norm(same, clean.V, NORM_INF), 0.0);
+    }
+    EXPECT_EQ(stages::removeMeshImpulses(Mat(), Mat(), out), 0);
+    EXPECT_TRUE(out.empty());
 }
 
 // Each part of a mesh is filtered at the scale of its own edges: two copies of a noisy torus, one

@@ -153,6 +153,9 @@ struct CV_EXPORTS_W_SIMPLE TrilateralMeshStatistics
     CV_PROP_RW int zeroAreaFaces;
     //! Vertices of no face (copied unchanged).
     CV_PROP_RW int isolatedVertices;
+    //! Vertices taken for impulses and moved back onto the surface of their neighbours before
+    //! the passes (TRILATERAL_TUNING_NOISE_AWARE; see TrilateralMeshParams).
+    CV_PROP_RW int impulseVertices;
     //! Vertices of folded faces moved along the surface to unfold them, summed over the
     //! passes (see stages::relaxMeshFoldOvers).
     CV_PROP_RW int relaxedVertices;
@@ -500,6 +503,28 @@ of \f$|r_v| / (\lVert ((I - A)^2)_v \rVert\, \ell_v)\f$ over the vertices of no 
 non-manifold edge whose neighbours are such vertices too (\f$\ell_v\f$: the mean length of the
 edges at v); 0 when there is none. */
 CV_EXPORTS double estimateMeshNoise(InputArray vertices, InputArray faces);
+
+/** @brief The impulse removal that trilateralMeshFilter applies to its input
+(TRILATERAL_TUNING_NOISE_AWARE): vertices displaced alone along their normal, far beyond the
+mesh's noise, moved back onto the surface of their neighbours.
+
+With r_v the residual of estimateMeshNoise (the offset of v from the mean of its neighbours,
+less the mean of theirs) and \f$\hat\nu\f$ the noise estimate (at least 0.01 edge lengths), a
+vertex is taken for an impulse when its residual along its normal exceeds 4 \f$\hat\nu\f$ (in
+units of its deviation under noise), is the largest among its neighbours', and the residuals of
+the vertex and its neighbours follow, to 70 % of their energy, the pattern an impulse h at v
+alone causes, \f$h\,((I - A)^2)_{wv} N_v\f$: the neighbours' residuals then have the opposite
+sign of v's, where a vertex on a crease or a ridge has neighbours along it whose residuals have
+its own. The vertex moves by \f$-h N_v\f$ with h fitted to that pattern. Three rounds, each on
+the positions the last left (two impulses side by side are found one after the other). A
+robust estimate of the positions in the sense of an M-estimator with a hard threshold: the
+vertices that fit no smooth surface through their neighbours are replaced by its prediction,
+the others keep theirs.
+
+@param vertices, faces the mesh.
+@param dst the positions after the removal, layout and type of vertices.
+@return the number of vertices moved. */
+CV_EXPORTS int removeMeshImpulses(InputArray vertices, InputArray faces, OutputArray dst);
 
 } // namespace stages
 
