@@ -185,6 +185,7 @@ void bench(const cv::Mat& V, const cv::Mat& F, double sigma, int iterations, int
         std::cout << "  " << name << std::string(name.size() < 52 ? 52 - name.size() : 1, ' ') << ms << " ms\n";
     };
     line("checks + adjacency + vertex normals", sample::medianTimeMs([&] { tri::stages::meshVertexNormals(V, F, N); }, repeat));
+    line("impulse removal", sample::medianTimeMs([&] { tri::stages::removeMeshImpulses(V, F, out); }, repeat));
     tri::TrilateralMeshParams p;
     line("parameter derivation", sample::medianTimeMs([&] {
         p = tri::stages::deriveMeshParams(V, F, sigma, 0.15, tri::TRILATERAL_TUNING_NOISE_AWARE, tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM);

@@ -334,6 +334,108 @@ def scan_report(args, mm, runner):
     return "\n".join(out)
 
 
+def residual_statistics(mm, V, F):
+    """The second differences of the noise estimate (stages::estimateMeshNoise) along the vertex
+    normals, r = ((I - A)^2 X) . N, each over its deviation under white noise of one local edge
+    length: the estimate (1.4826 median |r|), the ratio of the 10 % and 50 % quantiles of |r|, and
+    the correlation of r across edges, measured and as white noise would give it."""
+    import scipy.sparse as sp
+    n = len(V)
+    E = mm.edges_unique(F)
+    i, j = np.r_[E[:, 0], E[:, 1]], np.r_[E[:, 1], E[:, 0]]
+    adj = sp.csr_matrix((np.ones(len(i)), (i, j)), shape=(n, n))
+    deg = np.asarray(adj.sum(1)).ravel()
+    A = sp.diags(1.0 / np.maximum(deg, 1)) @ adj
+    M = (sp.identity(n) - A) @ (sp.identity(n) - A)
+    g = np.sqrt(np.asarray(M.multiply(M).sum(1)).ravel())
+    L = np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1)
+    s = np.zeros(n)
+    np.add.at(s, E[:, 0], L)
+    np.add.at(s, E[:, 1], L)
+    ell = s / np.maximum(deg, 1)
+    r = np.einsum("ij,ij->i", M @ V, vertex_normals(V, F)) / (g * ell)
+    a = np.abs(r)
+    C = M @ M.T
+    white = np.array(C[E[:, 0], E[:, 1]]).ravel().sum() / np.sqrt(C.diagonal()[E[:, 0]] * C.diagonal()[E[:, 1]]).sum()
+    corr = (r[E[:, 0]] * r[E[:, 1]]).sum() / np.sqrt(r[E[:, 0]] ** 2 * r[E[:, 1]] ** 2).sum()
+    return 1.4826 * np.median(a), np.quantile(a, 0.1) / np.median(a), corr, white
+
+
+def statistics_table(args, mm):
+    """Why a coarse mesh reads as noisy: its residuals against those of noise on the same mesh."""
+    out = ["Residual statistics (boundaries included; Gaussian: q10/q50 = 0.19): estimate (edges), "
+           "q10/q50 of |r|, correlation of r across edges / as white noise gives it.", "",
+           "| mesh | noise | estimate | q10/q50 | correlation | white |", "|---|---|---:|---:|---:|---:|"]
+    for mi, (mesh, rel, half) in enumerate(MESHES):
+        if args.half != "all" and half != args.half:
+            continue
+        V, F = mm.read_mesh(os.path.join(args.shared, "data", "mesh", rel))
+        F = mm.triangulate(F)
+        edge = mean_edge(mm, V, F)
+        for kind, level in [("clean", 0.0), ("normal", 0.05), ("normal", 0.2)]:
+            Vn = V if kind == "clean" else add_noise(V, F, edge, kind, level,
+                                                   1000 * mi + 100 * KINDS.index(kind) + LEVELS.index(level))
+            est, q, corr, white = residual_statistics(mm, Vn, F)
+            out.append("| %s | %s %g | %.3f | %.2f | %.3f | %.3f |" % (mesh, kind, level, est, q, corr, white))
+    out.append("")
+    return "\n".join(out)
+
+
+def write_torus(path, faces, seed=7):
+    """A torus of about @p faces triangles (radii 3 and 1, an n x m grid with n = 1.25 m) with
+    Gaussian noise of 0.3 mean edge lengths along the vertex normals, as the perf test makes."""
+    m = max(3, int(round(np.sqrt(faces / 2.5))))
+    n = int(round(1.25 * m))
+    u, v = np.meshgrid(np.arange(n) * 2 * np.pi / n, np.arange(m) * 2 * np.pi / m, indexing="ij")
+    V = np.stack([(3 + np.cos(v)) * np.cos(u), (3 + np.cos(v)) * np.sin(u), np.sin(v)], -1).reshape(-1, 3)
+    idx = lambda a, b: (a % n) * m + (b % m)
+    F = []
+    for a in range(n):
+        for b in range(m):
+            F.append((idx(a, b), idx(a + 1, b), idx(a + 1, b + 1)))
+            F.append((idx(a, b), idx(a + 1, b + 1), idx(a, b + 1)))
+    F = np.array(F)
+    rng = np.random.default_rng(seed)
+    E = np.sort(np.r_[F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]], axis=1)
+    edge = float(np.mean(np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1)))
+    V = V + vertex_normals(V, F) * rng.normal(0.0, 0.3 * edge, len(V))[:, None]
+    with open(path, "w") as fh:
+        fh.write("OFF\n%d %d 0\n" % (len(V), len(F)))
+        fh.write("".join("%.9g %.9g %.9g\n" % tuple(p) for p in V))
+        fh.write("".join("3 %d %d %d\n" % tuple(f) for f in F))
+
+
+def speed_report(args):
+    """trilateral_mesh --bench (both pipelines in one process, 2 threads) and the peak resident
+    memory of one default run, on noisy tori of 20k, 100k and 500k triangles."""
+    sample = os.path.join(args.build, "bin", "trilateral_mesh")
+    out = ["Noisy tori (0.3 edge lengths along the normals), `trilateral_mesh TORUS \"\" --bench --repeat=3 "
+           "--threads=2`: whole-filter medians; peak resident memory of `trilateral_mesh TORUS OUT` "
+           "(reading and writing included) by /usr/bin/time.", "",
+           "| triangles | least squares ms | closed form ms | ratio | impulse removal ms | peak memory MB |",
+           "|---:|---:|---:|---:|---:|---:|"]
+    for faces in (20000, 100000, 500000):
+        path = os.path.join(args.work, "torus_%d.off" % faces)
+        if not os.path.exists(path):
+            write_torus(path, faces)
+        p = subprocess.run([sample, path, "", "--bench", "--repeat=3", "--threads=2"], capture_output=True, text=True)
+        ms = {}
+        for line in p.stdout.splitlines():
+            parts = line.split()
+            if line.strip().startswith("whole filter") and parts[-1] == "ms":
+                ms["closed" if "closed" in line else "ls"] = float(parts[-2])
+            elif line.strip().startswith("impulse removal"):
+                ms["impulses"] = float(parts[-2])
+        t = subprocess.run(["/usr/bin/time", "-f", "%M", sample, path, os.path.join(args.work, "torus_out.off"),
+                            "--threads=2"], capture_output=True, text=True)
+        peak = float(t.stderr.strip().splitlines()[-1]) / 1024.0
+        out.append("| %d | %.0f | %.0f | %.2f | %.0f | %.0f |" % (
+            faces, ms.get("ls", float("nan")), ms.get("closed", float("nan")),
+            ms.get("ls", float("nan")) / ms.get("closed", float("nan")), ms.get("impulses", float("nan")), peak))
+    out.append("")
+    return "\n".join(out)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--build", default=os.path.join(REPO, "build"), help="standalone build folder")
@@ -348,6 +450,9 @@ def main():
     ap.add_argument("--pairs", action="store_true", help="also the six dev pairs")
     ap.add_argument("--scan", action="store_true", help="also the real scan (sanity measures, timing)")
     ap.add_argument("--no-noise", action="store_true", help="skip the synthetic noise table")
+    ap.add_argument("--speed", action="store_true", help="also the timings on noisy tori of 20k, 100k, 500k triangles")
+    ap.add_argument("--statistics", action="store_true",
+                    help="also the residual statistics of the noise estimate on the clean and noisy meshes of --half")
     ap.add_argument("--levels", default=",".join("%g" % l for l in LEVELS), help="noise levels to run")
     ap.add_argument("--summary", action="store_true", help="one line per half: mean Ea, rows whose bar is not met")
     ap.add_argument("--jobs", type=int, default=1, help="runs at once")
@@ -373,6 +478,10 @@ def main():
         print(pairs_table(args, mm, runner, args.methods + (["trilateral-closed"] if "trilateral" in args.methods else [])))
     if args.scan:
         print(scan_report(args, mm, runner))
+    if args.statistics:
+        print(statistics_table(args, mm))
+    if args.speed:
+        print(speed_report(args))
 
 
 if __name__ == "__main__":

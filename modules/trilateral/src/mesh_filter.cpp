@@ -56,7 +56,8 @@ void checkOverrides(const TrilateralMeshParams& o)
 struct Input
 {
     Mat like;                   //!< the vertices as given (layout and type of the outputs)
-    std::vector<Vec3d> X;
+    std::vector<Vec3d> X;       //!< the positions the filter starts from (impulses removed)
+    std::vector<Vec3d> given;   //!< the positions as given, when X differs from them
     Topology topo;
     FaceGeometry geom;
 };
@@ -88,9 +89,14 @@ int removeInputImpulses(Input& in)
 {
     std::vector<double> edge;
     vertexEdgeLengths(in.topo, in.X, edge);
-    const int n = removeImpulses(in.topo, in.X, edge);
+    std::vector<Vec3d> X = in.X;
+    const int n = removeImpulses(in.topo, X, edge);
     if (n > 0)
+    {
+        in.given.swap(in.X);
+        in.X.swap(X);
         computeFaceGeometry(in.topo, in.X, in.geom);
+    }
     return n;
 }
 
@@ -350,8 +356,8 @@ void finish(const Input& in, int solver, const std::vector<Vec3d>& given, PassSt
     const Topology& t = in.topo;
     if (!st.target.empty())
     {
-        // No face may end turned over both from the input and from its filtered normal.
-        out.stats.guardedVertices = guardFoldOvers(t, in.X, st.target, st.X);
+        // No face may end turned over both from the input as given and from its filtered normal.
+        out.stats.guardedVertices = guardFoldOvers(t, in.given.empty() ? in.X : in.given, st.target, st.X);
         if (out.stats.guardedVertices > 0 && solver == TRILATERAL_MESH_SOLVER_LEAST_SQUARES)
         {
             computeFaceGeometry(t, st.X, st.g);

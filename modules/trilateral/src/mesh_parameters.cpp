@@ -254,6 +254,9 @@ TrilateralMeshParams deriveParams(const MeshMeasures& m, double sigmaSpace, doub
     p.iterations = iterations >= 0 ? iterations : leastSquares ? kLeastSquaresPasses : kClosedFormPasses;
     // The noise floor keeps the derivation finite on a noise-free mesh.
     const double removed = noiseToRemove(m);
+    // No noise beyond what a clean tessellation reads: nothing to filter (the impulses are gone).
+    if (noiseAware && iterations < 0 && removed == 0)
+        p.iterations = 0;
     const double noise = std::max(removed, kNoiseFloor);
     p.distanceNoise = noiseAware ? m.noise * m.meanEdge : 0.0;
     p.normalNoise = noiseAware ? kNormalNoisePerNoise * m.noise : 0.0;

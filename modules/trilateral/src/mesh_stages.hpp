@@ -182,7 +182,7 @@ const double kMembraneWeight = 4.0;         //!< weight of the tangential membra
 const int kLeastSquaresPasses = 4, kClosedFormPasses = 2;
 const double kImpulseThreshold = 4.0;       //!< an impulse's residual, in deviations of the noise
 const double kImpulseFit = 0.7;             //!< share of the residual energy an impulse's pattern must explain
-const double kDetailNoise = 0.03;           //!< noise a clean tessellation reads, in edges: not removed
+const double kDetailNoise = 0.04;           //!< noise a clean tessellation reads, in edges: not removed
 const int kImpulseRounds = 3;
 const double kConvergence = 1e-3;           //!< a pass moving no vertex by more edges than this ends the passes
 const double kFitTolerance = 1e-3;          //!< relative (preconditioned) residual of the fit

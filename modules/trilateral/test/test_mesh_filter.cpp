@@ -98,20 +98,22 @@ TEST(TrilateralMesh, paper_tuning_keeps_noise_that_noise_aware_removes)
         // Noise-aware: the ranges are twice (the closed form: once) the normal noise that the
         // estimated position noise causes (1.5 times it, in edge lengths), and the distance range
         // as many times that noise.
+        // They follow the noise beyond the tessellation's own, sqrt(nu^2 - 0.04^2).
         const double nu = pa.distanceNoise / pa.meanEdgeLength, k = s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? 2 : 1;
+        const double removed = std::sqrt(nu * nu - 0.04 * 0.04);
         EXPECT_NEAR(nu, 0.3 / meanEdge(noisy), 0.05);
         EXPECT_NEAR(pa.normalNoise, 1.5 * nu, 1e-12);
-        EXPECT_NEAR(pa.sigmaNormal, k * pa.normalNoise, 1e-12);
-        EXPECT_NEAR(pa.sigmaDistance, k * pa.distanceNoise, 1e-12);
-        EXPECT_NEAR(pa.fitNormalWeight, 0.3 * (0.3 / nu) * (0.3 / nu), 1e-9);
+        EXPECT_NEAR(pa.sigmaNormal, k * 1.5 * removed, 1e-12);
+        EXPECT_NEAR(pa.sigmaDistance, k * removed * pa.meanEdgeLength, 1e-12);
+        EXPECT_NEAR(pa.fitNormalWeight, 0.3 * (0.3 / removed) * (0.3 / removed), 1e-9);
         EXPECT_LT(meanNormalAngleTo(aware, Vec3d(0, 0, 1)), 0.5 * meanNormalAngleTo(paper, Vec3d(0, 0, 1)));
     }
 }
 
 // On a closed surface the averaged normals point every way: the spread is about 2. A clean cube
 // has no noise: most of its vertices are more than two edges from its edges, where the second
-// differences vanish, and the ranges and weights are those of the least noise assumed (0.01 edge
-// lengths).
+// differences vanish, the ranges and weights are those of the least noise assumed (0.01 edge
+// lengths), and no pass runs.
 TEST(TrilateralMesh, derived_parameters_of_a_clean_cube)
 {
     const Mesh cube = makeCube(30);
@@ -126,7 +128,7 @@ TEST(TrilateralMesh, derived_parameters_of_a_clean_cube)
     EXPECT_NEAR(p.fitNormalWeight, 0.3 * 30 * 30, 1e-9);
     EXPECT_EQ(p.fitMembraneWeight, 4.0);
     EXPECT_EQ(p.solver, (int)TRILATERAL_MESH_SOLVER_LEAST_SQUARES);
-    EXPECT_EQ(p.iterations, 4);
+    EXPECT_EQ(p.iterations, 0);
     // A cube of 10 squares a side has two thirds of its vertices within two edges of an edge:
     // they raise the estimate.
     const Mesh small = makeCube(10);

@@ -55,11 +55,20 @@ sigmaSpace, windowRadius and sigmaDistance here are the values at the mean edge 
 \f$\ell\f$. So the parts of a mesh are each filtered at their own scale: a part a thousand times
 larger than another gives what it gives alone, and costs no more.
 
-**Noise.** With TRILATERAL_TUNING_NOISE_AWARE (the default), everything else follows the noise
-of the input along its normals, \f$\hat\nu\f$ in local edge lengths (stages::estimateMeshNoise;
-distanceNoise is \f$\hat\nu\,\ell\f$), which the surface's own curvature does not enter:
+**Impulses.** With TRILATERAL_TUNING_NOISE_AWARE (the default), vertices displaced alone far
+beyond the mesh's noise are first moved back onto the surface of their neighbours
+(stages::removeMeshImpulses); the filter starts from the result.
+
+**Noise.** With TRILATERAL_TUNING_NOISE_AWARE, everything else follows the noise of the input
+along its normals, \f$\hat\nu\f$ in local edge lengths (stages::estimateMeshNoise, after the
+impulses; distanceNoise is \f$\hat\nu\,\ell\f$), which the surface's own curvature does not enter.
+What a clean tessellation reads as noise (its irregular sampling, detail at the scale of its
+edges: up to 0.036 edge lengths on the clean CAD meshes the constants were chosen on) is not
+removed: the noise the parameters follow is \f$\nu = \sqrt{\max(0, \hat\nu^2 - 0.04^2)}\f$, so that
+a clean mesh comes back nearly unchanged. In what follows \f$\hat\nu\f$ stands for that \f$\nu\f$ (but
+in normalNoise and distanceNoise, which report the estimate):
 - the ranges: \f$\sigma_{s\theta} = R = \sigma_{sN} = c \cdot 1.5\,\hat\nu\f$ and
-  \f$\sigma_{sV} = c\,\hat\nu\,\ell\f$, where \f$1.5\,\hat\nu\f$ (normalNoise) is the median difference
+  \f$\sigma_{sV} = c\,\hat\nu\,\ell\f$, where \f$1.5\,\hat\nu\f$ is the median difference
   of adjacent face normals that noise of deviation \f$\hat\nu\f$ causes on a plane, and c = 2 for
   the least-squares pipeline, 1 for the closed form. Differences of normals up to the noise's
   are averaged, larger ones are kept as features: light noise gets narrow ranges. From its second
@@ -75,7 +84,9 @@ distanceNoise is \f$\hat\nu\,\ell\f$), which the surface's own curvature does no
 - at least 0.01 edge lengths of noise is assumed, so that a noise-free mesh gets finite
   parameters (and its vertices held 900 times as firmly as at the reference noise, 0.3);
 - iterations (at most): 4 for the least-squares pipeline, which stops earlier when a pass moves
-  no vertex by more than 0.001 local edge lengths; 2 for the closed form.
+  no vertex by more than 0.001 local edge lengths; 2 for the closed form; none for either when
+  \f$\hat\nu\f$ is 0 (no noise beyond the tessellation's own: the output is the input after the
+  impulse removal).
 
 TRILATERAL_TUNING_PAPER keeps the rules of §3.3 with normals for gradients: \f$\sigma_{s\theta} =
 \beta\f$ normalSpread (Eq. 11), \f$R = \sigma_{sN} = \sigma_{s\theta}\f$, \f$\sigma_{sV} = \sigma_{s\theta}\,\ell\f$,
@@ -88,7 +99,8 @@ hardly smooth.
 
 The constants were chosen on half of the meshes of the module's evaluation (see
 doc/mesh_denoising.md, which also gives the measurements behind them and where they fail: a mesh
-as coarse as its own detail, as a 1000-face figure, looks noisy and is smoothed).
+as coarse as its own detail, as a 1000-face figure, reads as noisy as noise of 0.15 edge lengths,
+by every statistic of its vertices tried, and is smoothed).
 */
 struct CV_EXPORTS_W_SIMPLE TrilateralMeshParams
 {
