@@ -54,7 +54,8 @@ int removeImpulses(const Topology& t, std::vector<Vec3d>& X, const std::vector<d
         const double limit = kImpulseThreshold * sigma;
         std::atomic<int> found(0);
         parallel_for_(Range(0, nv), [&](const Range& range) {
-            // Column v of (I - A)^2 over the two rings of v.
+            // Column v of (I - A)^2, accumulated over the two rings of v; the fit reads it at v and
+            // its neighbours (ring).
             std::vector<double> col(nv, 0.0);
             std::vector<int> touched, ring(nv, -1);
             for (int v = range.start; v < range.end; v++)
