@@ -15,9 +15,9 @@ using namespace mesh_test;
 
 /** The output's mean normal error against the input's: no worse. Impulses this light (5 % of the
 vertices moved by 0.05 edge lengths, the input within half a degree of the truth) are partly
-below what the impulse removal can tell from the tessellation's own roughness; there the output
-may be up to 0.1 degree above the input (gd_Block: 0.38 against 0.36). The bound is the input,
-not an earlier output of the filter. */
+below what the impulse removal can tell from the tessellation's own roughness, and it moves a
+few corners that look like impulses; there the output may be up to 0.1 degree above the input
+(gd_Block: 0.38 against 0.36). The bound is the input, not an earlier output of the filter. */
 void expectNoWorse(double output, double input, NoiseKind kind)
 {
     EXPECT_LE(output, input + (kind == NOISE_IMPULSIVE ? 0.1 : 0.0));
