@@ -62,6 +62,7 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
     const size_t n = L.total, lines = L.lines();
     CV_Assert(D >= 1 && K == channels * D);
     const WT* v = valid.empty() ? nullptr : valid.data;
+    radius = std::min(radius, (double)L.maxReach());   // a larger ball holds no other sample
 
     // Prefix sums of the magnitude (and of the valid count) along every line.
     AutoBuffer<double> prefix(lines * (W + 1));
@@ -93,8 +94,10 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
     struct Run { std::vector<int> o; int half; };
     std::vector<Run> runs;
     {
-        const int lim = (int)std::floor(radius);
-        std::vector<int> o(std::max(D - 1, 0), -lim);
+        // Offsets along an outer axis beyond its extent reach no sample.
+        std::vector<int> o(std::max(D - 1, 0)), lim(std::max(D - 1, 0));
+        for (int a = 0; a < D - 1; a++)
+            o[a] = -(lim[a] = std::min((int)std::floor(radius), L.size[a] - 1));
         for (;;)
         {
             double n2 = 0;
@@ -103,7 +106,7 @@ double gradientSpreadField(const Layout& L, const Field<WT>& grad, int channels,
             if (n2 <= radius * radius)
                 runs.push_back(Run{o, (int)std::floor(std::sqrt(radius * radius - n2) + 1e-9)});
             int a = D - 2;
-            while (a >= 0 && o[a] == lim) { o[a] = -lim; a--; }
+            while (a >= 0 && o[a] == lim[a]) { o[a] = -lim[a]; a--; }
             if (a < 0) break;
             o[a]++;
         }

@@ -94,6 +94,9 @@ void minMaxLevelField(const Layout& L, const Field<WT>& field, const Field<WT>& 
     const size_t n = L.total;
     mn.create(field.components, n);
     mx.create(field.components, n);
+    // Squares beyond the signal's reach all cover the whole signal: exact, and bounded work.
+    windowRadius = std::min(windowRadius, L.maxReach());
+    level = std::min(level, stages::stackTopLevel(windowRadius));
     for (int k = 0; k < field.components; k++)
         buildStack<WT>(L, field.plane(k), valid.empty() ? nullptr : valid.data, level, windowRadius,
                        [&](int l, const WT* a, const WT* b) {
@@ -111,6 +114,7 @@ void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>&
                       int windowRadius, int maxLevel, Field<WT>& radius)
 {
     const size_t n = L.total;
+    windowRadius = std::min(windowRadius, L.maxReach());   // exact, as in minMaxLevelField
     const int top = std::min(maxLevel, stages::stackTopLevel(windowRadius));
     const WT* v = valid.empty() ? nullptr : valid.data;
     const WT R = (WT)threshold;

@@ -36,10 +36,10 @@ void Layout::lineCoords(size_t line, int* coords) const
 
 int Layout::maxReach() const
 {
-    int r = 0;
+    double r2 = 0;
     for (int a = 0; a < ndims; a++)
-        r = std::max(r, size[a] - 1);
-    return r;
+        r2 += (double)(size[a] - 1) * (size[a] - 1);
+    return (int)std::min(std::ceil(std::sqrt(r2)), (double)(INT_MAX - 1));
 }
 
 namespace {

@@ -34,7 +34,8 @@ struct Layout
     void lineCoords(size_t line, int* coords) const;
     //! The memory axis of gradient component `a` (component 0 is the innermost axis).
     int axisOfComponent(int a) const { return ndims - 1 - a; }
-    //! Largest extent minus one: no window needs to reach further.
+    //! Length of the longest offset between two samples, rounded up (the diagonal): a ball of this
+    //! radius around any sample holds the whole signal, so no window needs to reach further.
     int maxReach() const;
 };
 

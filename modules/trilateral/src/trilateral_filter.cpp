@@ -44,11 +44,28 @@ void loadSignal(const Mat& src, Field<WT>& I, Field<WT>& valid)
     toPlanar(src, I, valid);
 }
 
+//! The filter's cost ceiling (trilateral_filter.hpp, "Limits"): each stage evaluates at most the
+//! window's bounding box of taps for every sample.
+const double kMaxTapEvaluations = 274877906944.0;   // 2^38
+
+void checkWork(const Layout& L, int windowRadius, double sigmaSpace)
+{
+    double box = 1;
+    for (int a = 0; a < L.ndims; a++)
+        box *= 2.0 * std::min(windowRadius, L.size[a] - 1) + 1;
+    if (box * (double)L.total > kMaxTapEvaluations)
+        CV_Error_(Error::StsOutOfRange,
+                  ("sigmaSpace = %g is too large for this signal: a window of radius %d (%.3g taps in its "
+                   "bounding box) at each of %zu samples exceeds the limit of 2^38 tap evaluations",
+                   sigmaSpace, windowRadius, box, L.total));
+}
+
 template<typename WT>
 TrilateralParams statsAndParams(const Layout& L, const Field<WT>& I, const Field<WT>& valid, const Field<WT>& grad,
                                 double sigmaSpace, double beta, int tuning, const TrilateralParams& overrides)
 {
     const int r = windowRadiusFor(L, sigmaSpace);
+    checkWork(L, r, sigmaSpace);
     const double spread = gradientSpreadField(L, grad, I.components, valid, sigmaSpace);
     const double noise = tuning == TRILATERAL_TUNING_NOISE_AWARE ? estimateNoiseField(L, I, valid) : 0.0;
     return deriveParamsFromStats(L.ndims, sigmaSpace, beta, tuning, spread, noise, r, overrides);

@@ -11,13 +11,16 @@ namespace impl {
 
 int windowRadiusFor(const Layout& L, double sigma)
 {
+    // Clipping to the reach is exact: a larger ball holds no other sample, and the domain Gaussian
+    // keeps its sigma.
     const int reach = std::max(1, L.maxReach());
     const double r = std::ceil(3.0 * sigma - 1e-9);
     return (int)std::max(1.0, std::min((double)reach, r));
 }
 
 template<typename WT>
-Window<WT>::Window(const Layout& L, double sigma, int radius_) : D(L.ndims), radius(radius_)
+Window<WT>::Window(const Layout& L, double sigma, int radius_)
+    : D(L.ndims), radius(std::min(radius_, std::max(1, L.maxReach())))
 {
     CV_Assert(D >= 1 && radius >= 0);
     struct Tap { int cheb; std::vector<int> o; };
@@ -70,7 +73,7 @@ Window<WT>::Window(const Layout& L, double sigma, int radius_) : D(L.ndims), rad
             outer[t * (D - 1) + a] = off[a];
         delta[t] = d;
         dx[t] = off[D - 1];
-        weight[t] = (WT)std::exp(-n2 * inv2s2);
+        weight[t] = n2 == 0 ? (WT)1 : (WT)std::exp(-n2 * inv2s2);   // inv2s2 may be +inf
         cheb[t] = (WT)taps[t].cheb;
     }
 }

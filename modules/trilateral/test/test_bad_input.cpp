@@ -61,7 +61,7 @@ TEST(Trilateral_BadInput, sigma_space)
 TEST(Trilateral_BadInput, beta_and_tuning)
 {
     Mat src(8, 8, CV_32F, Scalar(1)), dst;
-    for (double b : {0.0, -0.1, 1.0001, 2.0, kNaN, kInf})
+    for (double b : {0.0, -0.1, 1.0001, 2.0, 1e9, 1e300, kNaN, kInf})
     {
         expectErrorMentioning([&] { trilateralFilter(src, dst, 2.0, b); }, "beta");
         expectErrorMentioning([&] { createTrilateralFilter()->setBeta(b); }, "beta");

@@ -37,9 +37,12 @@ CV_EXPORTS double gradientSpread(InputArray grad, int channels, double radius);
 
 /** @brief Robust estimate of the standard deviation of white noise in a signal.
 
-The product of [1 -2 1] second differences over all axes of size >= 3 is computed at every sample
-where it is defined; its median absolute value, times 1.4826 / sqrt(6^D), is the estimate. Linear
-structure and structure separable along the axes do not contribute. Channels are pooled.
+The product of [1 -2 1] second differences over all A axes of size >= 3 is computed at every sample
+where it is defined (on signals of more than about 2^18 such values, on a regular sub-grid of
+about that many); its median absolute value (for an even count, the upper of the two middle
+values), times 1.4826 / sqrt(6^A), is the estimate. Linear structure and sums of functions of one
+axis each do not contribute; other curved structure does (in 1-D, all curvature). Channels are
+pooled.
 */
 CV_EXPORTS double estimateNoise(InputArray src);
 
@@ -67,7 +70,8 @@ CV_EXPORTS void smoothGradient(InputArray grad, OutputArray gtheta, int channels
                                double sigmaGradient, int windowRadius, InputArray valid = noArray());
 
 /** @brief Half-width of the square covered by level @p level of the min-max stack:
-\f$\min(2^{level}-1, windowRadius)\f$. */
+\f$\min(2^{level}-1, windowRadius)\f$. (The stages below clip windowRadius to the signal's diagonal,
+rounded up, so a region's half-width never exceeds it.) */
 CV_EXPORTS int stackLevelRadius(int level, int windowRadius);
 
 /** @brief The lowest level whose half-width reaches windowRadius (the highest level worth searching). */

@@ -62,7 +62,8 @@ struct CV_EXPORTS_W_SIMPLE TrilateralParams
     CV_PROP_RW double regionThreshold;
     //! \f$\sigma_s\f$: standard deviation of the range Gaussian of the detail filter (Eqs. 8-9).
     CV_PROP_RW double sigmaRange;
-    //! Truncation radius of the domain Gaussians, \f$\lceil 3\sigma_c \rceil\f$, in samples.
+    //! Truncation radius of the domain Gaussians, \f$\lceil 3\sigma_c \rceil\f$, in samples; at most the
+    //! signal's diagonal \f$\lceil (\sum_a (n_a-1)^2)^{1/2} \rceil\f$ (a larger ball holds no other sample).
     CV_PROP_RW int windowRadius;
     //! Highest min-max stack level searched; level k covers a square of half-width \f$\min(2^k-1, \f$ windowRadius\f$)\f$.
     CV_PROP_RW int maxRegionLevel;
@@ -119,6 +120,23 @@ conversion is made: filter the space you want smoothed (e.g. convert to Lab firs
 - windows are clipped at the signal's border (samples outside do not exist; weights are
   renormalised). Reflecting the signal instead would make ramps at a border non-linear.
 
+**Limits.** Work is bounded for every argument that passes the checks below (which throw a
+cv::Exception naming the argument):
+- sigmaSpace (finite, > 0): the window radius \f$\lceil 3\sigma_{c\theta} \rceil\f$ and the radius of the
+  ball of Eq. 11 are clipped to the signal's diagonal; the result is the same, since a larger ball
+  holds no other sample and the Gaussian keeps its sigma. The remaining cost is one window of taps
+  per sample and stage: a call whose window (its bounding box, clipped to the signal) times the
+  number of samples exceeds \f$2^{38}\f$ (about 2.7e11) tap evaluations is refused with a
+  cv::Exception naming sigmaSpace, e.g. sigmaSpace above about 87 on a 1000x1000 image. A tiny
+  sigmaSpace gives every neighbour a weight of 0: the output is the input.
+- beta (in (0, 1]) and the overrides of TrilateralFilter (finite, >= 0) do not change the cost.
+  A value whose square overflows acts as an infinite one (range weights of 1; for R, no region
+  ends), one whose square underflows as 0 (only equal values keep a weight).
+- maxRegionLevel: a level above the top one (the lowest whose half-width reaches windowRadius)
+  acts as the top one, and getUsedParams reports the top one.
+- The functions of cv::trilateral::stages clip their windowRadius, level and ball radius to the
+  signal's diagonal in the same way.
+
 **Non-finite samples** (NaN or +-Inf in any channel of a floating-point signal) are treated as
 missing: they are copied unchanged to dst, take no part in filtering any other sample, and the
 filter treats them as it treats the border.
@@ -174,7 +192,7 @@ public:
     CV_WRAP virtual double getSigmaRange() const = 0;
     /** @copybrief getSigmaRange @see getSigmaRange */
     CV_WRAP virtual void setSigmaRange(double sigmaRange) = 0;
-    /** @brief Highest min-max stack level to search; -1 derives it from the window radius (default), 0 disables the region growth. */
+    /** @brief Highest min-max stack level to search; -1 derives it from the window radius (default), 0 disables the region growth; levels above the top one act as the top one. */
     CV_WRAP virtual int getMaxRegionLevel() const = 0;
     /** @copybrief getMaxRegionLevel @see getMaxRegionLevel */
     CV_WRAP virtual void setMaxRegionLevel(int maxRegionLevel) = 0;
