@@ -142,6 +142,12 @@ TEST(Trilateral_Algorithm, noise_estimate)
     Mat row(1, 5000, CV_32F);
     rng.fill(row, RNG::NORMAL, 0, 1.0);
     EXPECT_NEAR(stages::estimateNoise(row), 1.0, 0.06);
+    // In 1-D every curvature reads as noise (documented): a clean sine of period 40 has second
+    // differences of (2 pi / 40)^2 times its value, a median estimate of about 0.0106.
+    Mat sine(1, 2000, CV_64F);
+    for (int x = 0; x < sine.cols; x++)
+        sine.at<double>(x) = std::sin(2 * CV_PI * x / 40);
+    EXPECT_NEAR(stages::estimateNoise(sine), 0.0106, 0.001);
 }
 
 }} // namespace

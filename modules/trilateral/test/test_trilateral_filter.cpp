@@ -257,40 +257,75 @@ TEST(Trilateral_Filter, regions_stop_at_ridges_and_valleys)
     EXPECT_LT(eRegion, 0.85 * 0.85 * eOpen);
 }
 
-TEST(Trilateral_Filter, noise_floor_is_inactive_on_clean_signals)
+TEST(Trilateral_Filter, noise_floor_is_inactive_at_low_noise)
 {
-    // Where the paper's rules work, the default tuning gives exactly their result.
-    const Mat clean = piecewiseLinear1D();
+    // Where the noise is small against the signal's gradient variation, the default tuning gives
+    // exactly the paper's result, though it does estimate the noise (so the floors are computed
+    // and compared, not skipped).
+    const Mat noisy = addNoise(piecewiseLinear1D(), 0.002, 3);
+    const TrilateralParams p = stages::deriveParams(noisy, 4.0, 0.15, TRILATERAL_TUNING_NOISE_AWARE);
+    EXPECT_NEAR(p.noiseSigma, 0.002, 0.0004);
     Mat a, b;
-    trilateralFilter(clean, a, 4.0, 0.15, TRILATERAL_TUNING_NOISE_AWARE);
-    trilateralFilter(clean, b, 4.0, 0.15, TRILATERAL_TUNING_PAPER);
+    trilateralFilter(noisy, a, 4.0, 0.15, TRILATERAL_TUNING_NOISE_AWARE);
+    trilateralFilter(noisy, b, 4.0, 0.15, TRILATERAL_TUNING_PAPER);
     EXPECT_EQ(maxAbsDiff(a, b), 0.0);
-    const Mat img = linearSignal({30, 40}, CV_8U, {2, 3}, 0) + linearSignal({30, 40}, CV_8U, {0, 0}, 0);
-    const TrilateralParams pn = stages::deriveParams(img, 3.0, 0.15, TRILATERAL_TUNING_NOISE_AWARE);
-    const TrilateralParams pp = stages::deriveParams(img, 3.0, 0.15, TRILATERAL_TUNING_PAPER);
-    EXPECT_EQ(pn.noiseSigma, 0.0);
-    EXPECT_EQ(pn.sigmaGradient, pp.sigmaGradient);
+
+    // A photograph: a crop of the CC0 HDR image of the samples, tone mapped to 8 bits. Its
+    // quantisation reads as noise of about a quarter level, far below its gradient variation.
+    Mat hdr = imread(cv::format("%s/../../../samples/data/studio_small_03_1k.hdr",
+                                std::string(__FILE__).substr(0, std::string(__FILE__).rfind('/')).c_str()),
+                     IMREAD_UNCHANGED);
+    if (hdr.empty())
+        GTEST_SKIP() << "samples/data/studio_small_03_1k.hdr not found";
+    Mat ldr, photo;
+    cv::pow(hdr(Rect(300, 100, 256, 256)) * (0.25 / cv::mean(hdr)[1]), 1 / 2.2, ldr);
+    ldr.convertTo(photo, CV_8U, 255);
+    const TrilateralParams q = stages::deriveParams(photo, 3.0, 0.15, TRILATERAL_TUNING_NOISE_AWARE);
+    EXPECT_GT(q.noiseSigma, 0.1);
+    trilateralFilter(photo, a, 3.0, 0.15, TRILATERAL_TUNING_NOISE_AWARE);
+    trilateralFilter(photo, b, 3.0, 0.15, TRILATERAL_TUNING_PAPER);
+    EXPECT_EQ(maxAbsDiff(a, b), 0.0);
+    EXPECT_GT(cv::countNonZero(a.reshape(1, 1) != photo.reshape(1, 1)), (int)photo.total() / 2);   // it filtered
 }
 
-TEST(Trilateral_Filter, noise_floors_follow_the_estimated_noise)
+TEST(Trilateral_Filter, noise_floors_keep_the_regions)
 {
+    // The floors follow the estimated noise, which follows the true one; and they do what they
+    // are for: at noise of the order of the paper's sigma_s_theta its regions collapse, the
+    // default tuning's do not. (The floors' formulas are checked against the header's
+    // definition in test_paper_oracle.cpp.)
     const Mat clean = piecewiseLinear1D();
-    const Mat noisy = addNoise(clean, 0.05, 3);
-    const TrilateralParams p = stages::deriveParams(noisy, 4.0, 0.15, TRILATERAL_TUNING_NOISE_AWARE);
-    EXPECT_NEAR(p.noiseSigma, 0.05, 0.005);
-    const double nu = 2.0 * p.noiseSigma;   // D = 1
-    EXPECT_DOUBLE_EQ(p.sigmaGradient, std::max(0.15 * p.gradientSpread, 3 * nu));
-    EXPECT_DOUBLE_EQ(p.regionThreshold, std::max(0.15 * p.gradientSpread, nu));
-    EXPECT_DOUBLE_EQ(p.sigmaRange, std::max(0.15 * p.gradientSpread, 4 * p.noiseSigma));
-    EXPECT_GT(p.sigmaGradient, 0.15 * p.gradientSpread);   // the floor is what acts here
+    for (double noise : {0.03, 0.05})
+    {
+        SCOPED_TRACE(noise);
+        const Mat noisy = addNoise(clean, noise, 3);
+        Ptr<TrilateralFilter> def = createTrilateralFilter(4.0), paper = createTrilateralFilter(4.0, 0.15, TRILATERAL_TUNING_PAPER);
+        Mat out, rDefault, rPaper;
+        def->filter(noisy, out);
+        def->getRegionRadius(rDefault);
+        paper->filter(noisy, out);
+        paper->getRegionRadius(rPaper);
+        const TrilateralParams p = def->getUsedParams();
+        EXPECT_NEAR(p.noiseSigma, noise, 0.1 * noise);
+        EXPECT_GT(p.sigmaGradient, 0.15 * p.gradientSpread);   // the floor is what acts
+        EXPECT_LT(countNonZero(rDefault == 0), 0.05 * clean.total());
+        if (noise > 0.04)
+        {
+            EXPECT_GT(countNonZero(rPaper == 0), 0.4 * clean.total());
+        }
+    }
 }
 
 TEST(Trilateral_Filter, same_result_for_one_and_many_threads)
 {
     const int saved = getNumThreads();
-    Mat img(120, 1500, CV_32FC3);   // wider than one work chunk
-    randu(img, 0, 1);
-    GaussianBlur(img, img, Size(0, 0), 2.0);
+    // Wider than two work chunks, with ramps, steps and noise, so that every stage works across
+    // the chunk boundaries.
+    Mat img(40, 2500, CV_32FC3);
+    for (int y = 0; y < img.rows; y++)
+        for (int x = 0; x < img.cols; x++)
+            img.at<Vec3f>(y, x) = Vec3f(0.01f * (x % 300) + 0.02f * y, (x / 170) % 2 ? 1.f : 0.f, 0.005f * std::abs(x - 1024));
+    img = addNoise(img, 0.01, 8);
     int sz[] = {9, 30, 40};
     Mat vol(3, sz, CV_16UC1);
     randu(vol, 0, 60000);
@@ -311,6 +346,9 @@ TEST(Trilateral_Filter, same_result_for_one_and_many_threads)
     setNumThreads(saved);
     for (size_t i = 0; i < one.size(); i++)
         EXPECT_EQ(maxAbsDiff(one[i], many[i]), 0.0) << "signal " << i;
+    // The filter did change the wide image (its regions are neither collapsed nor empty).
+    Mat change = cv::abs(one[0] - img);
+    EXPECT_GT(countNonZero(change.reshape(1, 1) > 1e-4), (int)img.total());
 }
 
 TEST(Trilateral_Filter, image_equals_single_slice_volume)

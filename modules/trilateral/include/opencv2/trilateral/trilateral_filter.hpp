@@ -44,8 +44,9 @@ gradients:
 - \f$R \ge \nu\f$: one noisy gradient difference does not end a region;
 - \f$\sigma_s \ge 4\hat\sigma_n\f$: the detail noise (about \f$\sqrt{2}\hat\sigma_n\f$) stays inside the range Gaussian.
 
-On clean signals and typical photographs the floors are below the paper's values and the result
-equals TRILATERAL_TUNING_PAPER. On a noisy piecewise-linear 1-D signal (1200 samples, ramps of
+On piecewise-linear signals with little noise and on typical photographs the floors are below the
+paper's values and the result equals TRILATERAL_TUNING_PAPER. On smooth curved 1-D signals the
+noise estimate reads the curvature as noise (stages::estimateNoise), and the floors may act. On a noisy piecewise-linear 1-D signal (1200 samples, ramps of
 slope 0.04, steps of 2.5-4, \f$\sigma_{c\theta} = 4\f$) the RMSE against the clean signal at noise
 0.03 is 0.011 with the floors, 0.025 with the paper's rules (the regions collapse), and 0.017 for
 cv::bilateralFilter at its best range sigma.
