@@ -29,3 +29,8 @@ add_subdirectory(samples)
 if(BUILD_TESTING)
   add_subdirectory(test)
 endif()
+# libFuzzer targets (clang): scripts/run_sanitized.sh turns this on.
+option(TRILATERAL_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(TRILATERAL_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -14,6 +14,9 @@ packages=(
     python3 python3-dev python3-numpy zlib1g-dev libpng-dev libjpeg-dev libopenexr-dev
     # the evaluation tools in ../shared/tools run on Debian's python3 with numpy and cv2
     python3-opencv
+    # the sanitized suite and the fuzz targets (scripts/run_sanitized.sh): clang, its ASan, UBSan
+    # and libFuzzer runtimes (libclang-rt-14-dev), and llvm-symbolizer for readable reports
+    clang-14 libclang-rt-14-dev llvm-14
 )
 
 if [ "$(id -u)" -eq 0 ]; then

@@ -4,7 +4,9 @@
 # scripts/build_opencv_contrib.sh). Run scripts/install_deps.sh first on a new machine.
 #
 # Environment (optional): TRILATERAL_BUILD_DIR, the standalone build folder (default <repo>/build);
-# JOBS, parallel jobs (default: the number of CPUs); and those of build_opencv_contrib.sh.
+# JOBS, parallel jobs (default: the number of CPUs); TRILATERAL_SANITIZE=1 (CI sets it) adds the
+# standalone suite under ASan/UBSan and the fuzz targets (scripts/run_sanitized.sh, with its
+# variables); and those of build_opencv_contrib.sh.
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -17,6 +19,10 @@ cmake --build "$build" -j "$jobs"
 
 echo "=== Standalone tests ($(date +%T))"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
+
+if [ "${TRILATERAL_SANITIZE:-0}" = 1 ]; then
+    JOBS=$jobs bash "$repo/scripts/run_sanitized.sh"
+fi
 
 JOBS=$jobs bash "$repo/scripts/build_opencv_contrib.sh"
 
