@@ -192,8 +192,11 @@ struct Comparison
     double collapsed = 0, full = 0, between = 0;
 };
 
+//! weightSumScale and gradientWeightSumScale scale k_delta and k_theta of the oracle (1: as the
+//! paper has them; the tests of the tolerance use 1.01 and 0.99).
 Comparison compareWithOracle(const Mat& src, double sigma, double beta, int tuning,
-                             const po::Overrides& o = po::Overrides(), double weightSumScale = 1)
+                             const po::Overrides& o = po::Overrides(), double weightSumScale = 1,
+                             double gradientWeightSumScale = 1)
 {
     Ptr<TrilateralFilter> f = createTrilateralFilter(sigma, beta, tuning);
     f->setSigmaGradient(o.sigmaGradient);
@@ -231,7 +234,7 @@ Comparison compareWithOracle(const Mat& src, double sigma, double beta, int tuni
     // Eqs. 4-5: G_theta.
     const std::vector<double> grad = po::forwardGradient(s);
     std::vector<double> gradRange;
-    const std::vector<double> gtO = po::smoothGradient(s, grad, p, &gradRange);
+    const std::vector<double> gtO = po::smoothGradient(s, grad, p, &gradRange, gradientWeightSumScale);
     const std::vector<double> gtF = toVector(gtMat);
     EXPECT_EQ(gtF.size(), gtO.size());
     if (gtF.size() != gtO.size())
@@ -517,7 +520,8 @@ TEST(Trilateral_PaperOracle, absurd_values_match_the_transcription)
 }
 
 // The tolerance is not so loose that it would pass a filter whose normalisation k_delta (Eq. 9)
-// is 1% off: the oracle with k_delta scaled by 1.01 or 0.99 must be rejected at many samples.
+// or k_theta (Eq. 5) is 1% off: the oracle with either scaled by 1.01 or 0.99 must be rejected
+// at many samples.
 TEST(Trilateral_PaperOracle, tolerance_sees_a_wrong_weight_sum)
 {
     for (int depth : {CV_32F, CV_64F})
@@ -532,6 +536,10 @@ TEST(Trilateral_PaperOracle, tolerance_sees_a_wrong_weight_sum)
             EXPECT_EQ(c.gtheta.failed, 0);
             EXPECT_GT(c.detail.failed, c.detail.checked / 10);
             EXPECT_GT(c.endToEnd.failed, c.endToEnd.checked / 10);
+            SCOPED_TRACE("k_theta instead");
+            const Comparison g = compareWithOracle(src, sc.sigma, 0.15, TRILATERAL_TUNING_NOISE_AWARE,
+                                                   po::Overrides(), 1, scale);
+            EXPECT_GT(g.gtheta.failed, g.gtheta.checked / 10);
         }
     }
 }

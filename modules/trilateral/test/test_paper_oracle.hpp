@@ -341,9 +341,9 @@ inline double gauss(double d2, double sigma)
 
 //! Eqs. 4-5: bilateral filter of the gradient vectors. Also returns, per sample, the largest
 //! difference (max norm) between a window gradient and the centre one, the scale of any error
-//! of a weighted average over that window.
+//! of a weighted average over that window. weightSumScale multiplies k_theta (see filterDetail).
 inline std::vector<double> smoothGradient(const Signal& s, const std::vector<double>& grad, const Params& p,
-                                          std::vector<double>* windowRange = 0)
+                                          std::vector<double>* windowRange = 0, double weightSumScale = 1)
 {
     const Grid g(s.size);
     const int D = s.dims(), C = s.channels, K = C * D, W = p.windowRadius;
@@ -382,7 +382,7 @@ inline std::vector<double> smoothGradient(const Signal& s, const std::vector<dou
                 (*windowRange)[i] = std::max((*windowRange)[i], diffMax);
         }
         for (int q = 0; q < K; q++)
-            out[(size_t)i * K + q] = sum[q] / k;
+            out[(size_t)i * K + q] = sum[q] / (k * weightSumScale);
     }
     return out;
 }

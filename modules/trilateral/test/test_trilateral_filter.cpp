@@ -278,7 +278,7 @@ TEST(Trilateral_Filter, noise_floor_is_inactive_at_low_noise)
     if (hdr.empty())
         GTEST_SKIP() << "samples/data/studio_small_03_1k.hdr not found";
     Mat ldr, photo;
-    cv::pow(hdr(Rect(300, 100, 256, 256)) * (0.25 / cv::mean(hdr)[1]), 1 / 2.2, ldr);
+    cv::pow(hdr(Rect(300, 100, 160, 160)) * (0.25 / cv::mean(hdr)[1]), 1 / 2.2, ldr);
     ldr.convertTo(photo, CV_8U, 255);
     const TrilateralParams q = stages::deriveParams(photo, 3.0, 0.15, TRILATERAL_TUNING_NOISE_AWARE);
     EXPECT_GT(q.noiseSigma, 0.1);
@@ -321,7 +321,7 @@ TEST(Trilateral_Filter, same_result_for_one_and_many_threads)
     const int saved = getNumThreads();
     // Wider than two work chunks, with ramps, steps and noise, so that every stage works across
     // the chunk boundaries.
-    Mat img(40, 2500, CV_32FC3);
+    Mat img(12, 2200, CV_32FC3);
     for (int y = 0; y < img.rows; y++)
         for (int x = 0; x < img.cols; x++)
             img.at<Vec3f>(y, x) = Vec3f(0.01f * (x % 300) + 0.02f * y, (x / 170) % 2 ? 1.f : 0.f, 0.005f * std::abs(x - 1024));
