@@ -15,10 +15,48 @@
 #include "sample_utils.hpp"
 
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
 #include <iostream>
 #include <string>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 namespace {
+
+//! Peak memory that f() takes beyond what the process holds when it starts, in bytes: the peak
+//! resident size (reset before the call) minus the resident size before it. Linux only; -1
+//! elsewhere. Freed memory is first handed back to the system, so that f() cannot reuse pages
+//! that are already resident.
+double peakExtraBytes(const std::function<void()>& f)
+{
+#ifdef __linux__
+#ifdef __GLIBC__
+    malloc_trim(0);
+#endif
+    auto kib = [](const char* key) {
+        std::ifstream in("/proc/self/status");
+        std::string line;
+        while (std::getline(in, line))
+            if (line.compare(0, std::strlen(key), key) == 0)
+                return 1024.0 * std::atof(line.c_str() + std::strlen(key));
+        return -1.0;
+    };
+    {
+        std::ofstream clear("/proc/self/clear_refs");
+        clear << "5";   // resets VmHWM to the current resident size
+    }
+    const double before = kib("VmRSS:");
+    f();
+    const double peak = kib("VmHWM:");
+    return before < 0 || peak < 0 ? -1.0 : peak - before;
+#else
+    f();
+    return -1.0;
+#endif
+}
 
 const char* keys =
     "{@input     |        | input image (any format cv::imread reads, including .hdr and .exr)}"
@@ -138,7 +176,9 @@ int run(int argc, char** argv)
         double minV, maxV;
         cv::minMaxLoc(b.reshape(1), &minV, &maxV);
         const double sigmaColor = b.depth() == CV_8U ? 30.0 : 0.1 * (maxV - minV);
-        cv::Mat out;
+        // Peak memory, into an output that already exists (see peakExtraBytes).
+        cv::Mat out(b.size(), b.type(), cv::Scalar::all(0));
+        const double extra = peakExtraBytes([&] { cv::trilateral::trilateralFilter(b, out, sigma, beta, tuning); });
         const double tTri = sample::medianTimeMs([&] { cv::trilateral::trilateralFilter(b, out, sigma, beta, tuning); }, repeat);
         const double tBil = sample::medianTimeMs([&] { cv::bilateralFilter(b, out, d, sigmaColor, sigma); }, repeat);
         std::cout << "bench (" << cv::typeToString(b.type()) << ", " << cv::getNumThreads() << " threads, median of "
@@ -146,6 +186,9 @@ int run(int argc, char** argv)
                   << "  trilateralFilter(sigma=" << sigma << ")            " << tTri << " ms\n"
                   << "  bilateralFilter(d=" << d << ", sigmaSpace=" << sigma << ")  " << tBil << " ms\n"
                   << "  ratio trilateral / bilateral  " << tTri / tBil << "\n";
+        if (extra >= 0)
+            std::cout << "  peak memory of trilateralFilter beyond input and output  "
+                      << extra / (double)b.total() << " bytes per pixel\n";
     }
     return 0;
 }
