@@ -24,14 +24,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     static const int solvers[] = {tri::TRILATERAL_MESH_SOLVER_AUTO, tri::TRILATERAL_MESH_SOLVER_CLOSED_FORM,
                                   tri::TRILATERAL_MESH_SOLVER_CERES, 7};
     const int solver = solvers[in.ConsumeIntegralInRange<int>(0, 3)];
-    const int iterations = in.ConsumeBool() ? -1 : fuzz::pickInt(in, -1, 3);
-    // Open fault (corpus/open-faults/fuzz_mesh_filter-timeout-iterations-1e9): the mesh filter
-    // accepts any iteration count and runs every pass, so 1e9 passes hang. Skipped until the filter
-    // bounds it.
-    if (iterations > 100)
-        return 0;
+    // Up to 3 passes mostly; the ceiling (100) and beyond it (1e9, INT_MAX: refused) sometimes.
+    const int iterations = in.ConsumeBool() ? -1 : in.ConsumeIntegralInRange<int>(0, 15) == 0 ? 100
+                                                 : fuzz::pickInt(in, -1, 3);
     const bool useAlgorithm = in.ConsumeBool(), withNormals = in.ConsumeBool();
-    double overrides[6];
+    double overrides[7];
     for (double& o : overrides)
         o = in.ConsumeBool() ? 0.0 : fuzz::pickDouble(in, 0.0, 1.0);
     const bool grid = in.ConsumeBool();   // coordinates from a noisy grid instead of raw bytes
@@ -75,9 +72,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     const bool finiteInput = depth == CV_32S || n == 0 || fuzz::finiteAndBounded(V, 1e6);
     if (fuzz::verbose())
         std::fprintf(stderr, "n %d m %d depth %d packed %d sigma %g solver %d iterations %d algorithm %d normals %d "
-                     "overrides %g %g %g %g %g %g grid %d\n", n, m, depth, (int)packed, sigma, solver, iterations,
+                     "overrides %g %g %g %g %g %g %g grid %d\n", n, m, depth, (int)packed, sigma, solver, iterations,
                      (int)useAlgorithm, (int)withNormals, overrides[0], overrides[1], overrides[2], overrides[3],
-                     overrides[4], overrides[5], (int)grid);
+                     overrides[4], overrides[5], overrides[6], (int)grid);
 
     try
     {
@@ -91,6 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
             f->setSigmaDistance(overrides[3]);
             f->setFitNormalWeight(overrides[4]);
             f->setFitTangentWeight(overrides[5]);
+            f->setFitMembraneWeight(overrides[6]);
             f->filter(V, F, dst, N, dstNormals);
             cv::Mat regions, faceNormals;
             f->getRegionSize(regions);

@@ -25,13 +25,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     const float beta = (float)fuzz::pickDouble(in, 0.01, 1.0);
     const float sigmaRange = (float)fuzz::pickDouble(in, 0.05, 2.0);
     const int baseFilter = fuzz::pickInt(in, 0, 1);
+    const int reduction = fuzz::pickInt(in, 0, 8);
     const bool useSetters = in.ConsumeBool();
     // Pixels: raw bytes, or a scene-like range of magnitudes from them.
     const bool raw = in.ConsumeBool();
     if (fuzz::verbose())
         std::fprintf(stderr, "%dx%d type %d gamma %g contrast %g saturation %g sigmaSpace %g beta %g sigmaRange %g "
-                     "base %d setters %d raw %d\n", cols, rows, type, gamma, contrast, saturation, sigmaSpace, beta,
-                     sigmaRange, baseFilter, (int)useSetters, (int)raw);
+                     "base %d reduction %d setters %d raw %d\n", cols, rows, type, gamma, contrast, saturation, sigmaSpace,
+                     beta, sigmaRange, baseFilter, reduction, (int)useSetters, (int)raw);
     cv::Mat hdr(rows, cols, type);
     fuzz::fillBytes(in, hdr);
     if (!raw && hdr.depth() == CV_32F)
@@ -58,6 +59,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
             t->setBeta(beta);
             t->setSigmaRange(sigmaRange);
             t->setBaseFilter(baseFilter);
+            t->setReductionFactor(reduction);
         }
         else
             t = cv::trilateral::createTonemapTrilateral(gamma, contrast, saturation, sigmaSpace, beta);

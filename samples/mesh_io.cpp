@@ -271,11 +271,25 @@ void checkPly(const std::string& path)
     {
         if ((uint64_t)in.tellg() > (1u << 20))
             malformed(path, "no end_header in the first MiB: not a PLY file, or a damaged header");
+        // OpenMesh's header parser loops forever on some malformed lines (a version or a count
+        // that is not a number, control bytes): only the lines of the PLY format pass.
+        if (!line.empty() && line.back() == '\r')
+            line.pop_back();
+        if (std::any_of(line.begin(), line.end(), [](char c) { return (unsigned char)c < 0x20 && c != '\t'; }) ||
+            std::any_of(line.begin(), line.end(), [](char c) { return (unsigned char)c >= 0x7f; }))
+            malformed(path, "the PLY header holds a line with control or non-ASCII bytes");
         std::istringstream ls(line);
         std::string word;
         ls >> word;
         if (word == "format")
-            ls >> format;
+        {
+            std::string version;
+            ls >> format >> version;
+            if (version != "1.0")
+                malformed(path, "the PLY header's format line has version '" + version + "' (1.0 expected)");
+        }
+        else if (word == "comment" || word == "obj_info")
+            continue;
         else if (word == "element")
         {
             Element e;
@@ -313,6 +327,9 @@ void checkPly(const std::string& path)
         }
         else if (word == "end_header")
             ended = true;
+        else
+            malformed(path, "the PLY header has a line that is not format, comment, obj_info, element, property "
+                            "or end_header: '" + line + "'");
     }
     if (!ended)
         malformed(path, "the PLY header has no end_header (truncated?)");
@@ -467,6 +484,25 @@ void checkObj(const std::string& path)
     in.read(buf, sizeof(buf));
     if (std::find(buf, buf + in.gcount(), '\0') != buf + in.gcount())
         malformed(path, "not an OBJ file (OBJ is text; this file holds binary data)");
+    // OpenMesh's OBJ reader asserts (aborts) on a face corner without a vertex index ("f /1 2"):
+    // every corner of an f line starts with its vertex index, from 1 or negative.
+    in.clear();
+    in.seekg(0);
+    std::string line;
+    for (uint64_t n = 1; std::getline(in, line); n++)
+    {
+        std::istringstream ls(line);
+        std::string word;
+        if (!(ls >> word) || word != "f")
+            continue;
+        while (ls >> word)
+        {
+            const size_t digit = word[0] == '-' ? 1 : 0;
+            if (word.size() <= digit || !std::isdigit((unsigned char)word[digit]))
+                malformed(path, "line " + std::to_string(n) + ": a face corner '" + word +
+                                    "' that does not start with a vertex index");
+        }
+    }
 }
 
 //! The checks above for the formats that have them.

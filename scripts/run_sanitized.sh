@@ -22,7 +22,7 @@ cmake -S "$repo" -B "$build" -G Ninja \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only" \
     -DCMAKE_CXX_FLAGS="$sanitize -fsanitize=fuzzer-no-link" \
     -DCMAKE_EXE_LINKER_FLAGS="$sanitize" -DCMAKE_SHARED_LINKER_FLAGS="$sanitize" \
-    -DTRILATERAL_BUILD_FUZZERS=ON
+    -DTRILATERAL_BUILD_FUZZERS=ON -DOPENCV_TRILATERAL_BUILD_PYTHON=OFF
 cmake --build "$build" -j "$jobs"
 
 # abort_on_error: a report ends the process with a signal that CTest and libFuzzer count as a
@@ -32,7 +32,12 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export ASAN_SYMBOLIZER_PATH=${ASAN_SYMBOLIZER_PATH:-$(command -v llvm-symbolizer-14 || command -v llvm-symbolizer || true)}
 
 echo "=== Sanitized tests ($(date +%T))"
-ctest --test-dir "$build" --output-on-failure -j "$jobs"
+# Not here, with reasons: the Python binding (not built: a sanitized extension module needs the
+# sanitizer runtimes preloaded into python3, whose own allocations then report as leaks), the
+# install and downstream builds (they test packaging, and build their programs with the default
+# compiler and no sanitizer flags, which cannot link a sanitized library), and the doxygen check
+# (no code runs). The plain build of run_tests.sh runs all three.
+ctest --test-dir "$build" --output-on-failure -j "$jobs" -E '^(install_downstream|doc_warnings)$'
 
 if [ "$fuzz_seconds" -gt 0 ]; then
     for target in fuzz_trilateral_filter fuzz_tonemap fuzz_mesh_filter fuzz_mesh_reader; do

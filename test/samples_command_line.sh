@@ -91,8 +91,19 @@ cp "$work/ldr.png" "$work/picture.ply"
 cp "$work/ldr.png" "$work/picture.off"
 printf '# no vertices here\n' > "$work/empty.obj"
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n' > "$work/bad_index.obj"
+# Files that crash, abort or hang OpenMesh's readers (found by fuzz/fuzz_mesh_reader.cpp).
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf /1 2 3\n' > "$work/corner.obj"
+printf 'ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n' > "$work/property_first.ply"
+printf 'ply\nformat ascii \x01\x02\nelement vertex 1\nproperty float x\nend_header\n0\n' > "$work/version.ply"
 (
-    ulimit -v 1048576
+    if grep -q __asan_init "$mesh"; then
+        # A sanitized build (scripts/run_sanitized.sh): ASan reserves terabytes of address space
+        # for its shadow memory, so ulimit -v would stop it at start; its allocator bounds every
+        # allocation instead (a larger one aborts the run).
+        export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=1024"
+    else
+        ulimit -v 1048576
+    fi
     expect 1 "huge.ply: the header declares 2000000000 vertex records, more than" -- "$mesh" "$work/huge.ply" "$work/out.obj"
     expect 1 "truncated_header.ply: the PLY header has no end_header" -- "$mesh" "$work/truncated_header.ply" "$work/out.obj"
     expect 1 "huge_face.ply: face 0 lists 2147483647 values, more than the rest of the file holds" -- "$mesh" "$work/huge_face.ply" "$work/out.obj"
@@ -103,6 +114,9 @@ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n' > "$work/bad_index.obj"
     expect 1 "picture.ply: not a PLY file" -- "$mesh" "$work/picture.ply" "$work/out.obj"
     expect 1 "picture.off: not an OFF file" -- "$mesh" "$work/picture.off" "$work/out.obj"
     expect 1 "empty.obj: no vertices in the file" -- "$mesh" "$work/empty.obj" "$work/out.obj"
+    expect 1 "corner.obj: line 4: a face corner '/1' that does not start with a vertex index" -- "$mesh" "$work/corner.obj" "$work/out.obj"
+    expect 1 "property_first.ply: a property before any element" -- "$mesh" "$work/property_first.ply" "$work/out.obj"
+    expect 1 "version.ply: the PLY header holds a line with control" -- "$mesh" "$work/version.ply" "$work/out.obj"
     # A library error (cv::Exception) reaches the user as the first line of its message.
     expect 1 "^error: faces: row 0 has vertex index 98" -- "$mesh" "$work/bad_index.obj" "$work/out.obj"
     echo "subshell $passed $failures" > "$work/counts"

@@ -91,12 +91,18 @@ struct Settings
     Ptr<TrilateralMeshProgress> progress;
 };
 
+void checkIterations(int iterations)
+{
+    CV_CheckGE(iterations, -1, "iterations must be >= 0 (-1: derive)");
+    CV_CheckLE(iterations, kMaxIterations, "iterations must be at most 100 (the passes' cost ceiling)");
+}
+
 void checkSettings(const Settings& s)
 {
     checkNonNegative(s.sigmaSpace, "sigmaSpace");
     impl::checkBeta(s.beta);
     impl::checkTuning(s.tuning);
-    CV_CheckGE(s.iterations, -1, "iterations must be >= 0 (-1: derive)");
+    checkIterations(s.iterations);
     checkOverrides(s.overrides);
     resolveSolver(s.solver);
 }
@@ -167,6 +173,10 @@ TrilateralMeshParams deriveForMesh(const Input& in, const std::vector<Vec3d>& N,
     m.meanEdge = meanEdgeLength(t, in.geom, in.X);
     const double sigma = s.sigmaSpace > 0 ? s.sigmaSpace : sigmaPerEdge(solver) * m.meanEdge;
     localScales(t, edge, sigma, m.meanEdge, s.sigmaSpace == 0, atVertex, atFace);
+    // Before the first search (the spread's, within sigma): the filter's windows are 2 sigma wide.
+    LocalScale windows = atVertex;
+    windows.windowPerSigma = kWindowPerSigma;
+    checkWindowWork(t, in.X, windows, "sigmaSpace");
     m.spread = sigma > 0 ? normalSpread(t, in.X, N, atVertex) : 0.0;
     m.noise = positionNoise(t, in.X, N, edge);
     m.tangentNoise = tangentNoise(t, in.X, N, edge);
@@ -439,7 +449,7 @@ public:
     int getIterations() const CV_OVERRIDE { return s_.iterations; }
     void setIterations(int v) CV_OVERRIDE
     {
-        CV_CheckGE(v, -1, "iterations must be >= 0 (-1: derive)");
+        checkIterations(v);
         s_.iterations = v;
     }
     int getSolver() const CV_OVERRIDE { return s_.solver; }
@@ -588,6 +598,7 @@ void smoothMeshNormals(InputArray vertices, InputArray faces, InputArray normals
     LocalScale scale;
     scale.sigma.assign(in.X.size(), sigmaSpace);
     scale.windowPerSigma = windowRadius / sigmaSpace;
+    checkWindowWork(in.topo, in.X, scale, "windowRadius");
     smoothVertexNormals(in.topo, in.X, N, scale, sigmaNormal, out);
     writePoints(out, in.like, smoothed);
 }
@@ -608,7 +619,9 @@ void trilateralMeshVertices(InputArray vertices, InputArray faces, InputArray sm
         return;
     }
     std::vector<int> regions;
-    filterVertices(in.topo, in.X, in.geom, Nt, params, uniformScale((int)in.X.size(), params), Nout, Xout, &regions);
+    const LocalScale scale = uniformScale((int)in.X.size(), params);
+    checkWindowWork(in.topo, in.X, scale, "params.windowRadius");
+    filterVertices(in.topo, in.X, in.geom, Nt, params, scale, Nout, Xout, &regions);
     writePoints(Xout, in.like, dst);
     if (dstNormals.needed())
         writePoints(Nout, in.like, dstNormals);
@@ -623,6 +636,7 @@ void trilateralMeshFaceNormals(InputArray vertices, InputArray faces, OutputArra
     loadMesh(vertices, faces, in);
     std::vector<Vec3d> out;
     std::vector<int> regions;
+    checkWindowWork(in.topo, in.X, uniformScale((int)in.X.size(), params), "params.windowRadius");
     filterFaceNormals(in.topo, in.geom, params, uniformScale((int)in.topo.faces.size(), params), out, &regions);
     if (out.empty())
     {

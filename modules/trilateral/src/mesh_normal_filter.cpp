@@ -20,6 +20,29 @@ int stripesFor(int n)
     return std::max(1, std::min(n / 512, 8 * std::max(1, getNumThreads())));
 }
 
+void checkWindowWork(const Topology& t, const std::vector<Vec3d>& X, const LocalScale& scale, const char* what)
+{
+    const int nv = t.numVertices;
+    const int samples = std::min(nv, 32);
+    if (samples == 0)
+        return;
+    Scratch s(nv);
+    double reached = 0;
+    for (int k = 0; k < samples; k++)
+    {
+        const int v = (int)((int64)k * nv / samples);
+        const double r2 = scale.window(v) * scale.window(v);
+        s.start(v, v);
+        growRegion(t.vertexVertices, v, s, [&](int w) { return dist2(X[w], X[v]) <= r2; });
+        reached += (double)s.queue.size();
+    }
+    const double visits = reached / samples * nv;
+    if (visits > kMaxWindowVisits)
+        CV_Error_(Error::StsOutOfRange,
+                  ("%s is too large for this mesh: its windows would reach about %.3g vertices per stage (at most "
+                   "%.3g; see TrilateralMeshFilter's limits)", what, visits, kMaxWindowVisits));
+}
+
 void smoothVertexNormals(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
                          const LocalScale& scale, double sigmaNormal, std::vector<Vec3d>& out)
 {

@@ -152,8 +152,18 @@ const double kFitNormalWeight = 0.3;
 const double kFitTangentWeight = 1.0;
 const double kMembraneWeight = 4.0;         //!< weight of the tangential membrane term of the fit
 const int kLeastSquaresPasses = 4, kClosedFormPasses = 2;
+const int kMaxIterations = 100;             //!< passes at most (TrilateralMeshFilter's limits)
+//! The cost ceiling of the window searches: the vertices reached, summed over the centres of one
+//! search stage (2^32; the face stages reach about four times as many faces).
+const double kMaxWindowVisits = 4294967296.0;
 const double kConvergence = 1e-3;           //!< a pass moving no vertex by more edges than this ends the passes
 const double kFitTolerance = 1e-3;          //!< relative (preconditioned) residual of the fit
+
+/** Refuses (cv::Exception naming @p what) windows that would reach more than kMaxWindowVisits
+vertices in one stage: the vertices within the window of evenly spaced sample centres (at most 32
+searches) times the number of vertices. A window as large as the mesh makes every search cover
+its connected part, a cost quadratic in its size. */
+void checkWindowWork(const Topology& t, const std::vector<Vec3d>& X, const LocalScale& scale, const char* what);
 
 //! The derived sigmaSpace in local edge lengths for a pipeline.
 inline double sigmaPerEdge(int solver)

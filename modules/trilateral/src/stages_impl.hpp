@@ -48,6 +48,10 @@ TrilateralParams deriveParamsFromStats(int dims, double sigmaSpace, double beta,
 void checkSigmaSpace(double sigmaSpace);
 void checkBeta(double beta);
 void checkTuning(int tuning);
+// trilateral_filter.cpp
+//! The filter's cost ceiling (trilateral_filter.hpp, "Limits"): a cv::Exception naming
+//! sigmaSpace when the window's bounding box of taps at every sample exceeds 2^38 evaluations.
+void checkWork(const Layout& L, int windowRadius, double sigmaSpace);
 //! -1/(2 sigma^2 C), clamped so that a zero sigma gives a large finite factor.
 double negInvTwoSigma2(double sigma, int channels);
 

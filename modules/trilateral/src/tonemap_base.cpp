@@ -215,6 +215,7 @@ void reducedTrilateral(const Mat& lowLum, double sigma, double beta, double sigm
         overrides.sigmaRange = sigmaRange;
         P = deriveParamsFromStats(L.ndims, sigma, beta, TRILATERAL_TUNING_PAPER, spread, 0.0,
                                   windowRadiusFor(L, sigma), overrides);
+        checkWork(L, P.windowRadius, sigma);
         smoothGradientField(L, grad, 1, valid, P.sigmaSpace, P.sigmaGradient, P.windowRadius, G);
     }
     findRegionsField(L, G, valid, P.regionThreshold, P.windowRadius, P.maxRegionLevel, radius);
@@ -441,7 +442,8 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
 int reductionFactorFor(double sigmaSpace)
 {
     // An integer factor keeps the cells square and aligned with the pixels.
-    return std::max(1, cvRound(sigmaSpace / kReducedSigma));
+    // At most INT_MAX before rounding: a sigma near FLT_MAX must not wrap around to 1.
+    return std::max(1, cvRound(std::min(sigmaSpace / kReducedSigma, (double)INT_MAX)));
 }
 
 int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta, double sigmaRange, int reduction,
@@ -480,8 +482,17 @@ int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta,
 void bilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double sigmaRange)
 {
     CV_Assert(logLum.type() == CV_32FC1);
-    // d = -1: OpenCV's own window, radius round(1.5 sigmaSpace).
-    bilateralFilter(logLum, base, -1, sigmaRange, sigmaSpace, BORDER_REFLECT);
+    // OpenCV's own window (d = -1: radius round(1.5 sigmaSpace)), clipped to the image's diagonal,
+    // beyond which it holds no other pixel; the Gaussian keeps its sigma.
+    const double diagonal = std::ceil(std::hypot(logLum.cols - 1.0, logLum.rows - 1.0));
+    const int radius = std::max(1, cvRound(std::min(1.5 * sigmaSpace, std::max(diagonal, 1.0))));
+    const double taps = (double)logLum.total() * (2.0 * radius + 1) * (2.0 * radius + 1);
+    if (taps > kMaxBilateralTaps)
+        CV_Error_(Error::StsOutOfRange,
+                  ("sigmaSpace = %g is too large for this image with TONEMAP_BASE_BILATERAL: a window of radius %d "
+                   "at each of %zu pixels exceeds the limit of 2^38 tap evaluations", sigmaSpace, radius,
+                   logLum.total()));
+    bilateralFilter(logLum, base, 2 * radius + 1, sigmaRange, sigmaSpace, BORDER_REFLECT);
 }
 
 }}} // namespace cv::trilateral::impl

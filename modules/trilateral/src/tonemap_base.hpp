@@ -21,6 +21,8 @@ constexpr double kGradientRangeFactor = 0.3;
 constexpr double kTextureGradientFactor = 3.0;
 //! The range Gaussian of the upsampling, in units of sigma_s.
 constexpr double kUpsampleRangeFactor = 0.35;
+//! The bilateral base's cost ceiling, as the trilateral filter's: 2^38 tap evaluations.
+constexpr double kMaxBilateralTaps = 274877906944.0;
 
 //! Milliseconds since the tick count t0 (stage times of TonemapTrilateral).
 double msSince(int64 t0);
@@ -90,7 +92,8 @@ Returns the factor used; `reducedMs` and `upsampleMs` receive the time of the tw
 int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta, double sigmaRange, int reduction,
                     double& reducedMs, double& upsampleMs);
 
-/** Durand-Dorsey base: cv::bilateralFilter of the log luminance at full resolution. */
+/** Durand-Dorsey base: cv::bilateralFilter of the log luminance at full resolution, its window
+clipped to the image's diagonal; a cv::Exception naming sigmaSpace above kMaxBilateralTaps. */
 void bilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double sigmaRange);
 
 }}} // namespace cv::trilateral::impl

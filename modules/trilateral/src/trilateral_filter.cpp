@@ -14,6 +14,22 @@ namespace cv {
 namespace trilateral {
 namespace impl {
 
+//! The filter's cost ceiling (trilateral_filter.hpp, "Limits"): each stage evaluates at most the
+//! window's bounding box of taps for every sample.
+const double kMaxTapEvaluations = 274877906944.0;   // 2^38
+
+void checkWork(const Layout& L, int windowRadius, double sigmaSpace)
+{
+    double box = 1;
+    for (int a = 0; a < L.ndims; a++)
+        box *= 2.0 * std::min(windowRadius, L.size[a] - 1) + 1;
+    if (box * (double)L.total > kMaxTapEvaluations)
+        CV_Error_(Error::StsOutOfRange,
+                  ("sigmaSpace = %g is too large for this signal: a window of radius %d (%.3g taps in its "
+                   "bounding box) at each of %zu samples exceeds the limit of 2^38 tap evaluations",
+                   sigmaSpace, windowRadius, box, L.total));
+}
+
 namespace {
 
 struct Maps
@@ -43,22 +59,6 @@ void loadSignal(const Mat& src, Field<WT>& I, Field<WT>& valid)
         return;
     }
     toPlanar(src, I, valid);
-}
-
-//! The filter's cost ceiling (trilateral_filter.hpp, "Limits"): each stage evaluates at most the
-//! window's bounding box of taps for every sample.
-const double kMaxTapEvaluations = 274877906944.0;   // 2^38
-
-void checkWork(const Layout& L, int windowRadius, double sigmaSpace)
-{
-    double box = 1;
-    for (int a = 0; a < L.ndims; a++)
-        box *= 2.0 * std::min(windowRadius, L.size[a] - 1) + 1;
-    if (box * (double)L.total > kMaxTapEvaluations)
-        CV_Error_(Error::StsOutOfRange,
-                  ("sigmaSpace = %g is too large for this signal: a window of radius %d (%.3g taps in its "
-                   "bounding box) at each of %zu samples exceeds the limit of 2^38 tap evaluations",
-                   sigmaSpace, windowRadius, box, L.total));
 }
 
 template<typename WT>

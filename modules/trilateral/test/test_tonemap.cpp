@@ -322,7 +322,9 @@ TEST(Trilateral_Tonemap, defaults_and_reporting)
 
     const Mat hdr = illuminatedScene(Size(300, 120), 2.0);
     Mat dst;
+    const int64 t0 = getTickCount();
     t->process(hdr, dst);
+    const double wallMs = (getTickCount() - t0) * 1000.0 / getTickFrequency();
     EXPECT_FLOAT_EQ(t->getUsedSigmaSpace(), 6.f);   // 2% of the larger side
     EXPECT_EQ(t->getUsedReductionFactor(), 2);       // round(6 / 3)
     std::vector<String> names;
@@ -330,8 +332,15 @@ TEST(Trilateral_Tonemap, defaults_and_reporting)
     t->getStageTimes(names, ms);
     ASSERT_EQ(names.size(), 4u);   // luminance, reduced filter, upsampling, compression
     ASSERT_EQ(ms.size(), names.size());
+    // Milliseconds of disjoint parts of the call: non-negative, together no more than the call's
+    // own wall time measured around it (a stage in other units, or counted twice, exceeds it).
+    double sum = 0;
     for (double v : ms)
+    {
         EXPECT_GE(v, 0.0);
+        sum += v;
+    }
+    EXPECT_LE(sum, wallMs);
     t->getBaseLayer(base);
     EXPECT_EQ(base.type(), CV_32FC1);
     EXPECT_EQ(base.size(), hdr.size());

@@ -263,6 +263,25 @@ layout and type of vertices and the same vertex order; the faces are not changed
 - vertices of no valid face (isolated): copied unchanged; their output normal is the given one
   (normalised) or zero.
 
+**Limits.** Work is bounded for every argument that passes the checks (which throw a
+cv::Exception naming the argument):
+- sigmaSpace (finite, >= 0): the window searches cost the vertices they reach. A window as large
+  as the mesh makes every search cover its connected part; a call whose windows would reach more
+  than \f$2^{32}\f$ (about 4.3e9) vertices in one stage, estimated from the windows of 32 evenly
+  spaced vertices before any search, is refused with a cv::Exception naming sigmaSpace, e.g. a
+  sigmaSpace as large as the mesh on a mesh of more than about 65000 vertices. Below that, a
+  sigmaSpace far larger than the mesh gives flat domain weights (the result of any sigmaSpace
+  beyond about 1e8 times the mesh's size, in double precision), and a tiny one gives every
+  neighbour a weight of 0. The derived sigmaSpace follows the local edge lengths and stays far
+  below the ceiling. The functions of cv::trilateral::stages that search windows have the same
+  ceiling, on their windowRadius.
+- iterations: at most 100 passes (TrilateralMeshFilter::setIterations); the least-squares
+  pipeline stops earlier when it has converged. Each pass costs about the same.
+- beta and the overrides (finite, >= 0) do not change the cost of the searches. A range whose
+  square overflows acts as an infinite one (weights of 1; for regionThreshold, no region ends),
+  one whose square underflows as 0. The fit's conjugate gradients stop after a fixed number of
+  iterations whatever the weights; weights of any finite size give finite positions.
+
 @param vertices input positions.
 @param faces triangles.
 @param dst output positions, same layout and type as vertices.
@@ -307,7 +326,7 @@ public:
     CV_WRAP virtual int getTuning() const = 0;
     /** @copybrief getTuning @see getTuning */
     CV_WRAP virtual void setTuning(int tuning) = 0;
-    /** @brief Number of passes (>= 0); -1 derives it from the solver (default). */
+    /** @brief Number of passes, at most (0 to 100); -1 derives it from the solver (default). */
     CV_WRAP virtual int getIterations() const = 0;
     /** @copybrief getIterations @see getIterations */
     CV_WRAP virtual void setIterations(int iterations) = 0;
@@ -374,7 +393,7 @@ public:
 
 @param sigmaSpace \f$\sigma_{c\theta}\f$ in model units; 0 derives it.
 @param solver one of TrilateralMeshSolver.
-@param iterations number of passes (at most); -1 derives it.
+@param iterations number of passes (at most; 0 to 100); -1 derives it.
 */
 CV_EXPORTS_W Ptr<TrilateralMeshFilter> createTrilateralMeshFilter(double sigmaSpace = 0,
                                                                   int solver = TRILATERAL_MESH_SOLVER_AUTO,

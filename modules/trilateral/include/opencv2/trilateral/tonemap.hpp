@@ -118,6 +118,15 @@ result:
 - luminance below \f$10^{-8}\f$ of the median is raised to it before the logarithm, and a pixel
   whose channels are all 0 is black;
 - an image without a pixel of positive luminance gives a black output.
+
+**Limits.** Work is bounded for every parameter the setters accept. A reduction factor beyond the
+image's size acts as its size (the base is filtered on one sample). A sigmaSpace far beyond the
+image's size costs nothing more with the default reduction (the factor grows with it, up to the
+image's size); at full resolution (reductionFactor 1) it is clipped as by trilateralFilter, which
+refuses a call beyond its ceiling of tap evaluations with a cv::Exception naming sigmaSpace, and
+TONEMAP_BASE_BILATERAL clips cv::bilateralFilter's window to the image's diagonal and refuses a
+window that, at every pixel, exceeds 2^38 tap evaluations in the same way. The other
+parameters do not change the cost.
 */
 class CV_EXPORTS_W TonemapTrilateral : public Tonemap
 {

@@ -76,7 +76,11 @@ class trilateral_mesh_test(NewOpenCVTests):
         self.assertEqual((s.vertices, s.faces), (n * n, len(faces)))
         self.assertEqual(s.boundaryEdges, 4 * (n - 1))
         self.assertEqual(s.nonManifoldEdges, 0)
-        self.assertGreaterEqual(s.relaxedVertices, 0)
+        # The closed form runs every pass it is given; the vertices it relaxed or guarded are
+        # some of the mesh's (counted once per pass for the relaxation).
+        self.assertEqual(s.passes, 2)
+        self.assertLessEqual(s.relaxedVertices, s.passes * n * n)
+        self.assertLessEqual(s.guardedVertices, n * n)
         # The filtered face normals of the last pass: one unit row per face, and no face of the
         # result turned more than 90 degrees from its own.
         fn = f.getFilteredFaceNormals()
