@@ -42,6 +42,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     const int stageRadius = fuzz::pickInt(in, 0, 20), stageLevel = fuzz::pickInt(in, 0, 6);
     const bool useAlgorithm = in.ConsumeBool();
 
+    // Work limit: a valid sigma (or stage radius) whose window, its bounding box clipped to the
+    // signal, times the samples exceeds 2e6 taps per stage is skipped. The filter's own ceiling
+    // (2^38) is far above what 1500 samples can reach, and under the sanitizers the generic N-D
+    // loops take seconds for 1e7 taps: 3-D and 4-D signals with wide windows would dominate a run.
+    auto taps = [&](double radius) {
+        double box = 1;
+        for (int a = 0; a < dims; a++)
+            box *= 2.0 * std::min(radius, (double)(shape[a] - 1)) + 1;
+        return box * (double)total;
+    };
+    if ((std::isfinite(sigma) && sigma > 0 && taps(std::ceil(3 * sigma)) > 2e6) || taps(std::max(stageRadius, 0)) > 2e6)
+        return 0;
     cv::Mat src(dims, shape.data(), CV_MAKETYPE(depth, channels));
     fuzz::fillBytes(in, src);
     const bool moderate = depth == CV_8U || depth == CV_16U || fuzz::finiteAndBounded(src, 1e6);

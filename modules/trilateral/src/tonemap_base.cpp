@@ -200,6 +200,8 @@ void reducedTrilateral(const Mat& lowLum, double sigma, double beta, double sigm
     I.wrap(const_cast<float*>(src.ptr<float>()), 1, L.total);
     Field<float> G, radius, out;
     TrilateralParams P;
+    // The filter's cost ceiling, before any stage (the ball of Eq. 11 costs as much as a window).
+    checkWork(L, windowRadiusFor(L, sigma), sigma);
     {
         Field<float> grad;
         forwardGradientField(L, I, valid, grad);
@@ -215,7 +217,6 @@ void reducedTrilateral(const Mat& lowLum, double sigma, double beta, double sigm
         overrides.sigmaRange = sigmaRange;
         P = deriveParamsFromStats(L.ndims, sigma, beta, TRILATERAL_TUNING_PAPER, spread, 0.0,
                                   windowRadiusFor(L, sigma), overrides);
-        checkWork(L, P.windowRadius, sigma);
         smoothGradientField(L, grad, 1, valid, P.sigmaSpace, P.sigmaGradient, P.windowRadius, G);
     }
     findRegionsField(L, G, valid, P.regionThreshold, P.windowRadius, P.maxRegionLevel, radius);
