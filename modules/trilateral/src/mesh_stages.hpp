@@ -184,8 +184,18 @@ const double kImpulseThreshold = 4.0;       //!< an impulse's residual, in devia
 const double kImpulseFit = 0.7;             //!< share of the residual energy an impulse's pattern must explain
 const double kDetailNoise = 0.04;           //!< noise a clean tessellation reads, in edges: not removed
 const int kImpulseRounds = 3;
+const int kMaxIterations = 100;             //!< passes at most (TrilateralMeshFilter's limits)
+//! The cost ceiling of the window searches: the vertices reached, summed over the centres of one
+//! search stage (2^32; the face stages reach about four times as many faces).
+const double kMaxWindowVisits = 4294967296.0;
 const double kConvergence = 1e-3;           //!< a pass moving no vertex by more edges than this ends the passes
 const double kFitTolerance = 1e-3;          //!< relative (preconditioned) residual of the fit
+
+/** Refuses (cv::Exception naming @p what) windows that would reach more than kMaxWindowVisits
+vertices in one stage: the vertices within the window of evenly spaced sample centres (at most 32
+searches) times the number of vertices. A window as large as the mesh makes every search cover
+its connected part, a cost quadratic in its size. */
+void checkWindowWork(const Topology& t, const std::vector<Vec3d>& X, const LocalScale& scale, const char* what);
 
 //! The derived sigmaSpace in local edge lengths for a pipeline.
 inline double sigmaPerEdge(int solver)

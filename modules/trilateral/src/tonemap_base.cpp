@@ -200,6 +200,8 @@ void reducedTrilateral(const Mat& lowLum, double sigma, double beta, double sigm
     I.wrap(const_cast<float*>(src.ptr<float>()), 1, L.total);
     Field<float> G, radius, out;
     TrilateralParams P;
+    // The filter's cost ceiling, before any stage (the ball of Eq. 11 costs as much as a window).
+    checkWork(L, windowRadiusFor(L, sigma), sigma);
     {
         Field<float> grad;
         forwardGradientField(L, I, valid, grad);
@@ -441,7 +443,8 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
 int reductionFactorFor(double sigmaSpace)
 {
     // An integer factor keeps the cells square and aligned with the pixels.
-    return std::max(1, cvRound(sigmaSpace / kReducedSigma));
+    // At most INT_MAX before rounding: a sigma near FLT_MAX must not wrap around to 1.
+    return std::max(1, cvRound(std::min(sigmaSpace / kReducedSigma, (double)INT_MAX)));
 }
 
 int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta, double sigmaRange, int reduction,
@@ -480,8 +483,17 @@ int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta,
 void bilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double sigmaRange)
 {
     CV_Assert(logLum.type() == CV_32FC1);
-    // d = -1: OpenCV's own window, radius round(1.5 sigmaSpace).
-    bilateralFilter(logLum, base, -1, sigmaRange, sigmaSpace, BORDER_REFLECT);
+    // OpenCV's own window (d = -1: radius round(1.5 sigmaSpace)), clipped to the image's diagonal,
+    // beyond which it holds no other pixel; the Gaussian keeps its sigma.
+    const double diagonal = std::ceil(std::hypot(logLum.cols - 1.0, logLum.rows - 1.0));
+    const int radius = std::max(1, cvRound(std::min(1.5 * sigmaSpace, std::max(diagonal, 1.0))));
+    const double taps = (double)logLum.total() * (2.0 * radius + 1) * (2.0 * radius + 1);
+    if (taps > kMaxBilateralTaps)
+        CV_Error_(Error::StsOutOfRange,
+                  ("sigmaSpace = %g is too large for this image with TONEMAP_BASE_BILATERAL: a window of radius %d "
+                   "at each of %zu pixels exceeds the limit of 2^38 tap evaluations", sigmaSpace, radius,
+                   logLum.total()));
+    bilateralFilter(logLum, base, 2 * radius + 1, sigmaRange, sigmaSpace, BORDER_REFLECT);
 }
 
 }}} // namespace cv::trilateral::impl
