@@ -274,18 +274,11 @@ namespace {
 
 /** Per pixel column: the 4 reduced-resolution columns around it (clamped, with weight 0 outside
 the image), their B-spline weights on the regular grid, and the pixel's offset from each cell's
-actual centre in reduced samples, so that a plane is evaluated exactly where the pixel is; and per
-tap column the runs of pixels that read the same reduced column, so that the minority samples are
-evaluated only where a cell has some (roughly 10% to 60% of the cells of a photograph). */
+actual centre in reduced samples, so that a plane is evaluated exactly where the pixel is. */
 struct ColumnTaps
 {
-    struct Run
-    {
-        int x0, x1, j;
-    };
     std::vector<int> index;
     std::vector<float> weight, offset;
-    std::vector<Run> runs[4];
 
     ColumnTaps(int W, int w, int factor)
         : index(4 * (size_t)W), weight(4 * (size_t)W), offset(4 * (size_t)W)
@@ -305,105 +298,367 @@ struct ColumnTaps
                 offset[(size_t)k * W + x] = inside ? (float)((x - cellCentre(j, factor, W)) / factor) : 0.f;
             }
         }
-        for (int k = 0; k < 4; k++)
-        {
-            const int* idx = &index[(size_t)k * W];
-            for (int x0 = 0, x1; x0 < W; x0 = x1)
-            {
-                for (x1 = x0 + 1; x1 < W && idx[x1] == idx[x0]; x1++) {}
-                runs[k].push_back({ x0, x1, idx[x0] });
-            }
-        }
     }
 };
 
-//! Scratch rows of one thread of the upsampling.
-struct UpsampleRow
+/** The four half-boxes of the pixels of a row (left, right, up, down of the pixel, r + 1 pixels
+deep with the pixel's own row or column, 2r + 1 across), on the guide mirrored at the borders so
+that every box is full. Per box and pixel: the sums of l, l^2, u l and v l, with l the guide less
+the pixel's own value and (u, v) the offset from the pixel. With the box's fixed moments of u and v
+they give the mean squared residual of any plane over the box in a few operations. */
+struct HalfBoxes
 {
-    std::vector<float> plane, weight, minority, accW, accP;
-    explicit UpsampleRow(int W) : plane(W), weight(W), minority(2 * (size_t)W), accW(W), accP(W) {}
+    struct Moments
+    {
+        float n, ku, kv, kuu, kvv;   // sums of 1, u, v, u^2, v^2 over the box
+    };
+    Moments box[4];
+    int r, W;
+    std::vector<double> colSum[3], prefix[4], upSum[4], downSum[4];
+    std::vector<float> s0[4], s2[4], su[4], sv[4];
+    std::vector<float> rows;     // the 2r + 1 guide rows around the pixel's, mirrored by r at both ends
+    std::vector<int> mirror;     // guide column of each of them
+
+    HalfBoxes(int radius, int width) : r(radius), W(width)
+    {
+        const float n = (float)((r + 1) * (2 * r + 1));
+        const float k1 = (float)((2 * r + 1) * r * (r + 1) / 2);                  // sum of |u| over the depth, x width
+        const float k2 = (float)((2 * r + 1) * r * (r + 1) * (2 * r + 1) / 6);    // sum of u^2 over the depth, x width
+        const float kw = (float)((r + 1) * r * (r + 1) * (2 * r + 1) / 3);        // sum of v^2 across, x depth
+        box[0] = { n, -k1, 0.f, k2, kw };   // left
+        box[1] = { n, k1, 0.f, k2, kw };    // right
+        box[2] = { n, 0.f, -k1, kw, k2 };   // up
+        box[3] = { n, 0.f, k1, kw, k2 };    // down
+        const size_t P = (size_t)W + 2 * r;
+        rows.resize((2 * r + 1) * P);
+        mirror.resize(P);
+        for (int X = 0; X < (int)P; X++)
+            mirror[X] = borderInterpolate(X - r, W, BORDER_REFLECT_101);
+        for (int k = 0; k < 3; k++)
+            colSum[k].resize(P);
+        for (int k = 0; k < 4; k++)
+        {
+            prefix[k].resize(P + 1);
+            upSum[k].resize(W);
+            downSum[k].resize(W);
+            s0[k].resize(W);
+            s2[k].resize(W);
+            su[k].resize(W);
+            sv[k].resize(W);
+        }
+    }
+
+    //! The sums for row `y` of `guide`, mirrored at its borders; `L` is the row.
+    void compute(const Mat& guide, int y, const float* L)
+    {
+        const int P = W + 2 * r;
+        for (int v = -r; v <= r; v++)
+        {
+            const float* g = guide.ptr<float>(borderInterpolate(y + v, guide.rows, BORDER_REFLECT_101));
+            float* p = &rows[(size_t)(v + r) * P];
+            for (int X = 0; X < P; X++)
+                p[X] = g[mirror[X]];
+        }
+        // Left and right: columns of 2r + 1 rows, then runs of r + 1 columns (prefix sums).
+        for (int k = 0; k < 3; k++)
+            std::fill(colSum[k].begin(), colSum[k].end(), 0.0);
+        for (int v = -r; v <= r; v++)
+        {
+            const float* p = &rows[(size_t)(v + r) * P];
+            for (int X = 0; X < P; X++)
+            {
+                colSum[0][X] += p[X];
+                colSum[1][X] += (double)v * p[X];
+                colSum[2][X] += (double)p[X] * p[X];
+            }
+        }
+        for (int k = 0; k < 4; k++)
+            prefix[k][0] = 0.0;
+        for (int X = 0; X < P; X++)
+        {
+            prefix[0][X + 1] = prefix[0][X] + colSum[0][X];
+            prefix[1][X + 1] = prefix[1][X] + (double)X * colSum[0][X];
+            prefix[2][X + 1] = prefix[2][X] + colSum[1][X];
+            prefix[3][X + 1] = prefix[3][X] + colSum[2][X];
+        }
+        for (int b = 0; b < 2; b++)
+            for (int x = 0; x < W; x++)
+            {
+                const int X = x + r, lo = b == 0 ? X - r : X, hi = b == 0 ? X + 1 : X + r + 1;
+                const double S0 = prefix[0][hi] - prefix[0][lo];
+                store(b, x, L[x], S0, prefix[1][hi] - prefix[1][lo] - X * S0, prefix[2][hi] - prefix[2][lo],
+                      prefix[3][hi] - prefix[3][lo]);
+            }
+        // Up and down: rows of 2r + 1 columns (prefix sums), then runs of r + 1 rows.
+        for (int k = 0; k < 4; k++)
+        {
+            std::fill(upSum[k].begin(), upSum[k].end(), 0.0);
+            std::fill(downSum[k].begin(), downSum[k].end(), 0.0);
+        }
+        for (int v = -r; v <= r; v++)
+        {
+            const float* p = &rows[(size_t)(v + r) * P];
+            for (int X = 0; X < P; X++)
+            {
+                prefix[0][X + 1] = prefix[0][X] + p[X];
+                prefix[1][X + 1] = prefix[1][X] + (double)X * p[X];
+                prefix[2][X + 1] = prefix[2][X] + (double)p[X] * p[X];
+            }
+            for (int x = 0; x < W; x++)
+            {
+                const int X = x + r, lo = X - r, hi = X + r + 1;
+                const double h0 = prefix[0][hi] - prefix[0][lo];
+                const double h[4] = { h0, prefix[1][hi] - prefix[1][lo] - X * h0, v * h0, prefix[2][hi] - prefix[2][lo] };
+                for (int k = 0; k < 4; k++)
+                {
+                    if (v <= 0)
+                        upSum[k][x] += h[k];
+                    if (v >= 0)
+                        downSum[k][x] += h[k];
+                }
+            }
+        }
+        for (int x = 0; x < W; x++)
+        {
+            store(2, x, L[x], upSum[0][x], upSum[1][x], upSum[2][x], upSum[3][x]);
+            store(3, x, L[x], downSum[0][x], downSum[1][x], downSum[2][x], downSum[3][x]);
+        }
+    }
+
+    //! Stores the sums of box b at pixel x, made relative to the pixel's value l0.
+    void store(int b, int x, double l0, double S0, double Su, double Sv, double S2)
+    {
+        const Moments& m = box[b];
+        s0[b][x] = (float)(S0 - m.n * l0);
+        su[b][x] = (float)(Su - m.ku * l0);
+        sv[b][x] = (float)(Sv - m.kv * l0);
+        s2[b][x] = (float)(S2 - 2.0 * l0 * S0 + m.n * l0 * l0);
+    }
+
+    /** For the pixels of the row: the smallest over the four boxes of the mean squared residual of
+    the plane with value -d[x] at the pixel (relative to the pixel's value) and slopes (a[x], b[x])
+    per pixel; flat planes when a is null. */
+    void residuals(const float* d, const float* a, const float* b, float* out) const
+    {
+        const float inv = 1.f / box[0].n;
+        for (int x = 0; x < W; x++)
+            out[x] = FLT_MAX;
+        for (int k = 0; k < 4; k++)
+        {
+            const Moments m = box[k];
+            const float *S0 = s0[k].data(), *S2 = s2[k].data(), *SU = su[k].data(), *SV = sv[k].data();
+            if (a)
+                for (int x = 0; x < W; x++)
+                {
+                    const float p = -d[x], ax = a[x], bx = b[x];
+                    const float e = S2[x] - 2.f * (p * S0[x] + ax * SU[x] + bx * SV[x]) + m.n * p * p +
+                                    ax * ax * m.kuu + bx * bx * m.kvv + 2.f * p * (ax * m.ku + bx * m.kv);
+                    out[x] = std::min(out[x], e);
+                }
+            else
+                for (int x = 0; x < W; x++)
+                {
+                    const float p = -d[x];
+                    out[x] = std::min(out[x], S2[x] - 2.f * p * S0[x] + m.n * p * p);
+                }
+        }
+        for (int x = 0; x < W; x++)
+            out[x] = std::max(0.f, out[x]) * inv;
+    }
 };
 
-/** Adds the planes of one tap (row `i` of the reduced image, tap column `b`) to the row's sums:
-each weighted by its B-spline weight `wv` x that of the column, by the share of its cell's
-majority, and by the range Gaussian of the pixel's value against the plane. */
-void addPlanes(const float* L, const float* B, const Vec2f* S, const Vec4f* M, const ColumnTaps& taps, int b,
-               float wv, float dv, float negInv, int W, UpsampleRow& r)
+/** Scratch rows of one thread of the upsampling: per candidate (up to 16 tilted planes, then up to
+2 x 16 minority levels) its value, prior weight, exponent and half-box residual per pixel, and
+whether the pixel is near a bend. */
+struct UpsampleRow
 {
+    static constexpr int kCandidates = 48;
+    std::vector<float> value, prior, expo, fit, accW, accP, d, a, b;
+    std::vector<uchar> nearBend;
+    int W;
+    explicit UpsampleRow(int width)
+        : value(kCandidates * (size_t)width), prior(kCandidates * (size_t)width), expo(kCandidates * (size_t)width),
+          fit(kCandidates * (size_t)width), accW(width), accP(width), d(width), a(width), b(width), nearBend(width),
+          W(width)
+    {}
+    float* at(std::vector<float>& v, int c) { return &v[(size_t)c * W]; }
+};
+
+/** The candidates of one tap (row `i` of the reduced image, tap column `b`): the cell's tilted
+plane in slot `c` and its two minority levels in slots `m` and `m + 1`, each with its prior weight
+(the B-spline weight times the share of the cell it stands for), its value at the pixel, the exponent
+of the range Gaussian of the pixel's value against it, and, near a bend, its half-box residual. */
+void tapCandidates(const float* L, const float* B, const Vec2f* S, const Vec4f* M, const ColumnTaps& taps, int b,
+                   float wv, float dv, float negInv, float invFactor, const HalfBoxes* boxes, int c, int m,
+                   UpsampleRow& r)
+{
+    const int W = r.W;
     const int* idx = &taps.index[(size_t)b * W];
     const float* du = &taps.offset[(size_t)b * W];
     const float* cw = &taps.weight[(size_t)b * W];
+    float *pv = r.at(r.value, c), *pp = r.at(r.prior, c), *pe = r.at(r.expo, c), *pf = r.at(r.fit, c);
+    float *av = r.at(r.value, m), *ap = r.at(r.prior, m), *ae = r.at(r.expo, m), *af = r.at(r.fit, m);
+    float *bv = r.at(r.value, m + 1), *bp = r.at(r.prior, m + 1), *be = r.at(r.expo, m + 1), *bf = r.at(r.fit, m + 1);
     for (int x = 0; x < W; x++)
     {
         const int j = idx[x];
+        const Vec4f& q = M[j];
+        const float sw = wv * cw[x];
         const float p = B[j] + S[j][0] * du[x] + S[j][1] * dv;
-        const float d = L[x] - p;
-        r.plane[x] = p;
-        r.weight[x] = d * d * negInv;
+        const float d = L[x] - p, da = L[x] - q[0], db = L[x] - q[2];
+        pv[x] = p;
+        pp[x] = sw * (1.f - q[1] - q[3]);
+        pe[x] = d * d * negInv;
+        av[x] = q[0];
+        ap[x] = sw * q[1];
+        ae[x] = da * da * negInv;
+        bv[x] = q[2];
+        bp[x] = sw * q[3];
+        be[x] = db * db * negInv;
     }
-    hal::exp32f(r.weight.data(), r.weight.data(), W);
+    if (!boxes)
+    {
+        std::fill_n(pf, W, FLT_MAX);
+        std::fill_n(af, W, FLT_MAX);
+        std::fill_n(bf, W, FLT_MAX);
+        return;
+    }
+    // The half-box residuals, where the pixel is near a bend and the candidate takes part.
     for (int x = 0; x < W; x++)
     {
-        const Vec4f& m = M[idx[x]];
-        const float wp = wv * cw[x] * (1.f - m[1] - m[3]) * r.weight[x];
-        r.accW[x] += wp;
-        r.accP[x] += wp * r.plane[x];
+        const int j = idx[x];
+        r.d[x] = L[x] - pv[x];
+        r.a[x] = S[j][0] * invFactor;
+        r.b[x] = S[j][1] * invFactor;
+    }
+    boxes->residuals(r.d.data(), r.a.data(), r.b.data(), pf);
+    for (int x = 0; x < W; x++)
+        pf[x] = r.nearBend[x] && pp[x] > 0.f ? pf[x] : FLT_MAX;
+    // Most cells have no minorities: their residuals are computed only where a pixel needs them.
+    for (int k = 0; k < 2; k++)
+    {
+        const float* mv = k == 0 ? av : bv;
+        const float* mp = k == 0 ? ap : bp;
+        float* mf = k == 0 ? af : bf;
+        bool any = false;
+        for (int x = 0; x < W; x++)
+            any |= r.nearBend[x] && mp[x] > 0.f;
+        if (!any)
+        {
+            std::fill_n(mf, W, FLT_MAX);
+            continue;
+        }
+        for (int x = 0; x < W; x++)
+            r.d[x] = L[x] - mv[x];
+        boxes->residuals(r.d.data(), nullptr, nullptr, mf);
+        for (int x = 0; x < W; x++)
+            mf[x] = r.nearBend[x] && mp[x] > 0.f ? mf[x] : FLT_MAX;
     }
 }
 
-/** Adds the minority samples of one tap: the flat levels above and below the cell's majority,
-each weighted by its share of the cell, the same B-spline weight and the same range Gaussian. */
-void addMinority(const float* L, const Vec4f* M, const ColumnTaps& taps, int b, float wv, float negInv, int W,
-                 UpsampleRow& r)
+/** Weighs the `used` candidates of the row (the first `planes` of them tilted planes) and adds them
+up with the pixel's own value. Near a bend each candidate's weight is further multiplied by the
+likelihood ratio of its half-box residual e against the smallest one e0 of the pixel,
+exp(-n (e - e0) / (2 (e0 + noise^2))) with n the pixels of a box: the residual of the best plane
+stands for the texture, and a plane that fits the pixels on neither side of the pixel (the plane of
+a cell across the bend) is let go even where it passes close to the pixel's own value. For the
+minority levels the factor is at least exp(-minorityCap): a structure narrower than a half-box
+fits none of them, and its pixels must keep their own level. */
+void weighCandidates(const float* L, float self, float boxN, float noise2, float minorityCap, int planes, int used,
+                     UpsampleRow& r)
 {
-    const float* cw = &taps.weight[(size_t)b * W];
-    int n = 0;
-    for (const ColumnTaps::Run& run : taps.runs[b])
+    const int W = r.W;
+    float* best = r.accW.data();   // scratch before the sums start
+    float* scale = r.accP.data();
+    for (int x = 0; x < W; x++)
+        best[x] = FLT_MAX;
+    for (int c = 0; c < used; c++)
     {
-        const Vec4f& m = M[run.j];
-        if (m[1] == 0.f && m[3] == 0.f)
-            continue;
-        for (int x = run.x0; x < run.x1; x++)
-        {
-            const float da = L[x] - m[0], db = L[x] - m[2];
-            r.minority[n++] = da * da * negInv;
-            r.minority[n++] = db * db * negInv;
-        }
+        const float* f = r.at(r.fit, c);
+        for (int x = 0; x < W; x++)
+            best[x] = std::min(best[x], f[x]);
     }
-    hal::exp32f(r.minority.data(), r.minority.data(), n);
-    n = 0;
-    for (const ColumnTaps::Run& run : taps.runs[b])
+    for (int x = 0; x < W; x++)
+        scale[x] = best[x] < FLT_MAX ? -boxN / (2.f * (best[x] + noise2)) : 0.f;
+    // Candidates that no pixel of the row takes part in (most minority slots) are skipped.
+    bool active[UpsampleRow::kCandidates];
+    for (int c = 0; c < used; c++)
     {
-        const Vec4f& m = M[run.j];
-        if (m[1] == 0.f && m[3] == 0.f)
+        const float* p = r.at(r.prior, c);
+        bool any = false;
+        for (int x = 0; x < W; x++)
+            any |= p[x] > 0.f;
+        active[c] = any;
+        if (!any)
             continue;
-        for (int x = run.x0; x < run.x1; x++, n += 2)
+        float* e = r.at(r.expo, c);
+        const float* f = r.at(r.fit, c);
+        const float floor = c < planes ? -100.f : -minorityCap;
+        for (int x = 0; x < W; x++)
+            if (f[x] < FLT_MAX)
+                e[x] += std::max(floor, (f[x] - best[x]) * scale[x]);
+        hal::exp32f(e, e, W);
+    }
+    for (int x = 0; x < W; x++)
+    {
+        r.accW[x] = self;
+        r.accP[x] = self * L[x];
+    }
+    for (int c = 0; c < used; c++)
+    {
+        if (!active[c])
+            continue;
+        const float *e = r.at(r.expo, c), *v = r.at(r.value, c), *p = r.at(r.prior, c);
+        for (int x = 0; x < W; x++)
         {
-            const float sw = wv * cw[x];
-            const float wa = sw * m[1] * r.minority[n], wb = sw * m[3] * r.minority[n + 1];
-            r.accW[x] += wa + wb;
-            r.accP[x] += wa * m[0] + wb * m[2];
+            const float w = p[x] * e[x];
+            r.accW[x] += w;
+            r.accP[x] += w * v[x];
         }
     }
 }
 
 } // namespace
 
-void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& lowMinority, const Mat& guide,
-                          int factor, Mat& base, double range, double selfWeight)
+Mat bendCells(const Mat& lowBase, const Mat& lowSlopes, double threshold)
+{
+    CV_Assert(lowBase.type() == CV_32FC1 && lowSlopes.type() == CV_32FC2 && lowBase.size() == lowSlopes.size());
+    const int w = lowBase.cols, h = lowBase.rows;
+    Mat bends(lowBase.size(), CV_8UC1, Scalar::all(0));
+    for (int i = 0; i < h; i++)
+        for (int j = 0; j < w; j++)
+        {
+            const float b = lowBase.at<float>(i, j);
+            const Vec2f g = lowSlopes.at<Vec2f>(i, j);
+            bool bend = (j > 0 && std::abs(b - g[0] - lowBase.at<float>(i, j - 1)) > threshold) ||
+                        (j + 1 < w && std::abs(b + g[0] - lowBase.at<float>(i, j + 1)) > threshold) ||
+                        (i > 0 && std::abs(b - g[1] - lowBase.at<float>(i - 1, j)) > threshold) ||
+                        (i + 1 < h && std::abs(b + g[1] - lowBase.at<float>(i + 1, j)) > threshold);
+            bends.at<uchar>(i, j) = bend;
+        }
+    return bends;
+}
+
+void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& lowMinority, const Mat& bends,
+                          const Mat& guide, int factor, Mat& base, double range, double selfWeight, double boxNoise)
 {
     CV_Assert(lowBase.type() == CV_32FC1 && lowSlopes.type() == CV_32FC2 && lowMinority.type() == CV_32FC4 &&
-              guide.type() == CV_32FC1);
-    CV_Assert(lowBase.size() == lowSlopes.size() && lowBase.size() == lowMinority.size());
+              bends.type() == CV_8UC1 && guide.type() == CV_32FC1);
+    CV_Assert(lowBase.size() == lowSlopes.size() && lowBase.size() == lowMinority.size() &&
+              lowBase.size() == bends.size());
     const int W = guide.cols, H = guide.rows, w = lowBase.cols, h = lowBase.rows;
     CV_Assert(w == (W + factor - 1) / factor && h == (H + factor - 1) / factor);
     const ColumnTaps taps(W, w, factor);
+    // The half-boxes are one cell deep; the guide is mirrored at its borders so that every box is full.
+    const int radius = factor;
     base.create(H, W, CV_32FC1);
     const float negInv = (float)(-1.0 / (2.0 * range * range));
     const float self = (float)selfWeight;
+    const float noise2 = (float)(boxNoise * boxNoise);
     // Rows are independent: the result does not depend on the number of threads.
     parallel_for_(Range(0, H), [&](const Range& rows) {
         UpsampleRow r(W);
+        HalfBoxes boxes(radius, W);
         for (int y = rows.start; y < rows.end; y++)
         {
             const double v = (y - 0.5 * (factor - 1)) / factor;
@@ -411,26 +666,44 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
             float wv[4];
             cubicBSpline(v - i0, wv);
             const float* L = guide.ptr<float>(y);
-            for (int x = 0; x < W; x++)
+            // Pixels with a bend among their taps get the half-box test; the others keep the
+            // plain weights, so that texture away from bends is left alone.
+            std::fill(r.nearBend.begin(), r.nearBend.end(), (uchar)0);
+            bool anyBend = false;
+            for (int a = 0; a < 4; a++)
             {
-                r.accW[x] = self;
-                r.accP[x] = self * L[x];
+                const int i = i0 - 1 + a;
+                if (i < 0 || i >= h || wv[a] == 0.f)
+                    continue;
+                const uchar* bendRow = bends.ptr<uchar>(i);
+                for (int b = 0; b < 4; b++)
+                {
+                    const int* idx = &taps.index[(size_t)b * W];
+                    const float* cw = &taps.weight[(size_t)b * W];
+                    for (int x = 0; x < W; x++)
+                        if (bendRow[idx[x]] && cw[x] > 0.f)
+                            r.nearBend[x] = 1;
+                }
             }
+            for (int x = 0; x < W && !anyBend; x++)
+                anyBend = r.nearBend[x] != 0;
+            if (anyBend)
+                boxes.compute(guide, y, L);
+            int taps4 = 0;
+            for (int a = 0; a < 4; a++)
+                taps4 += (i0 - 1 + a >= 0 && i0 - 1 + a < h) ? 4 : 0;
+            int c = 0;
             for (int a = 0; a < 4; a++)
             {
                 const int i = i0 - 1 + a;
                 if (i < 0 || i >= h)
                     continue;
                 const float dv = (float)((y - cellCentre(i, factor, H)) / factor);
-                const float* B = lowBase.ptr<float>(i);
-                const Vec2f* S = lowSlopes.ptr<Vec2f>(i);
-                const Vec4f* M = lowMinority.ptr<Vec4f>(i);
-                for (int b = 0; b < 4; b++)
-                {
-                    addPlanes(L, B, S, M, taps, b, wv[a], dv, negInv, W, r);
-                    addMinority(L, M, taps, b, wv[a], negInv, W, r);
-                }
+                for (int b = 0; b < 4; b++, c++)
+                    tapCandidates(L, lowBase.ptr<float>(i), lowSlopes.ptr<Vec2f>(i), lowMinority.ptr<Vec4f>(i), taps, b,
+                                  wv[a], dv, negInv, 1.f / factor, anyBend ? &boxes : nullptr, c, taps4 + 2 * c, r);
             }
+            weighCandidates(L, self, boxes.box[0].n, noise2, (float)kMinorityBoxCap, c, 3 * c, r);
             float* out = base.ptr<float>(y);
             for (int x = 0; x < W; x++)
                 out[x] = r.accP[x] / r.accW[x];
@@ -471,8 +744,9 @@ int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta,
     const int64 t1 = getTickCount();
     // The centre tap's share of the full-resolution filter's domain weights.
     const double selfWeight = 1.0 / (2.0 * CV_PI * sigmaSpace * sigmaSpace);
-    upsampleTiltedPlanes(lowBase, slopes, low.minority, logLum, factor, base, kUpsampleRangeFactor * sigmaRange,
-                         selfWeight);
+    const Mat bends = bendCells(lowBase, slopes, kBendThreshold * sigmaRange);
+    upsampleTiltedPlanes(lowBase, slopes, low.minority, bends, logLum, factor, base, kUpsampleRangeFactor * sigmaRange,
+                         selfWeight, kUpsampleBoxNoise * sigmaRange);
     upsampleMs = msSince(t1);
     return factor;
 }

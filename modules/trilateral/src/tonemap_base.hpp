@@ -21,6 +21,13 @@ constexpr double kGradientRangeFactor = 0.3;
 constexpr double kTextureGradientFactor = 3.0;
 //! The range Gaussian of the upsampling, in units of sigma_s.
 constexpr double kUpsampleRangeFactor = 0.35;
+//! A cell whose plane misses the base of a 4-neighbour by more than this, in units of sigma_s, is at
+//! a bend of the illumination (bendCells).
+constexpr double kBendThreshold = 0.4;
+//! Near a bend: the noise floor of the half-box residuals (RMS per pixel), in units of sigma_s.
+constexpr double kUpsampleBoxNoise = 0.01;
+//! Near a bend: the half-box test lowers a minority level's weight by at most exp(-kMinorityBoxCap).
+constexpr double kMinorityBoxCap = 2.0;
 
 //! Milliseconds since the tick count t0 (stage times of TonemapTrilateral).
 double msSince(int64 t0);
@@ -63,28 +70,38 @@ cell's pixels tell which side it is on, and a step's forward difference, which n
 side follows, is never taken. */
 Mat planeSlopes(const Mat& lowBase, const Mat& gtheta, const Mat& cellSlope, int factor);
 
+/** The cells at a bend of the illumination: those whose tilted plane misses the base of one of its
+four neighbours by more than `threshold`. On a ramp or a plateau every plane predicts its
+neighbours; texture left in the base changes them far less than sigma_s. CV_8UC1, 1 at a bend. */
+Mat bendCells(const Mat& lowBase, const Mat& lowSlopes, double threshold);
+
 /** Brings a reduced-resolution trilateral result back to the size of `guide`: every reduced
 sample's plane is evaluated at the pixel, weighted by a cubic B-spline of the distance and a range
 Gaussian (standard deviation `range`) of guide - plane; the pixel's own value takes part with
 `selfWeight` (the spatial weights of the planes sum to 1). A cell's plane stands for the share of
 its pixels within sigmaRange of the cell's median; its minorities take part as flat samples with
 their own shares, so that a structure narrower than a cell, or the narrow side of an edge crossing
-it, has samples of its own level.
+it, has samples of its own level. At the pixels that have a bend cell among their taps, each
+candidate is also weighed by how well it fits the pixels of the best of the pixel's four half-boxes
+(left, right, up, down; one cell deep), against the best-fitting candidate: beside a bend the plane
+of the cell across it passes close to the pixel but fits neither side's pixels.
 
 @param lowBase CV_32FC1 reduced-resolution base, one sample per cell of factor x factor pixels.
 @param lowSlopes CV_32FC2 tilt (d/dx, d/dy) per reduced sample, in log units per reduced sample.
 @param lowMinority CV_32FC4 per cell (ReducedLuminance::minority).
+@param bends CV_8UC1 per cell (bendCells).
 @param guide CV_32FC1 full-resolution log luminance.
 @param factor reduction factor (cell size in pixels).
 @param base CV_32FC1 output of the guide's size.
 @param range standard deviation of the range Gaussian.
 @param selfWeight weight of the pixel's own value.
+@param boxNoise noise floor (RMS per pixel) of the half-box residuals.
 */
-void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& lowMinority, const Mat& guide,
-                          int factor, Mat& base, double range, double selfWeight);
+void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& lowMinority, const Mat& bends,
+                          const Mat& guide, int factor, Mat& base, double range, double selfWeight, double boxNoise);
 
 /** Trilateral base of a CV_32FC1 log-luminance image (see TonemapTrilateral): reduceRobust,
-reducedTrilateral, planeSlopes, upsampleTiltedPlanes. `reduction` is the reduction factor, 0 for
+reducedTrilateral, planeSlopes, bendCells, upsampleTiltedPlanes. `reduction` is the reduction factor, 0 for
 reductionFactorFor(sigmaSpace); with 1 the filter runs at full resolution, without upsampling.
 Returns the factor used; `reducedMs` and `upsampleMs` receive the time of the two parts. */
 int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta, double sigmaRange, int reduction,
