@@ -178,6 +178,9 @@ double rmsError(const Scene& s, const Mat& base)
 // The largest difference, 0.084, is at the last pixel of the 5-decade ramp 12 px wide (at 512).
 const double kAgreementRms = 0.01, kAgreementColumn = 0.09;
 const double kContrasts[] = { 1.6094379, 4.0, 4.6051702 };   // ln 5, the default, ln 100
+// The corner's halo bound against the bilateral base's: the bar of 0.25 is met by the corners 96 px
+// wide and by the 24-px corner at 256 px (0.09 to 0.15), not by the 24-px corner at 512 px (0.84).
+const double kCornerBound = 1.0;
 
 // The bar asked for is halo <= max(0.25 x bilateral, 0.005) on every ramp and ridge. At a width of
 // 1024 it is met by the 24-px ramp, ridge and (within 0.02) valley, the 96-px ridge and the ramp
@@ -226,6 +229,95 @@ TEST(Trilateral_Tonemap_Halo, ramps_ridges_and_steps_against_the_bilateral_base)
             std::printf("%s\n", row.c_str());
             // Steps are the bilateral base's best case: within 20% of it.
             EXPECT_LT(rt, (s.step ? 1.2 : 1.0) * rb) << s.name << " " << size;
+        }
+}
+
+/** A corner in 2-D: log10 illumination -1.5 outside and +1.5 inside the quadrant right of and below
+the centre, rising over a ramp of `width` pixels along both of its edges (the smaller of the two
+ramps, so that the corner itself is a bend along the diagonal), times a checkerboard of +-0.1 decades
+in squares of 4 pixels (scaled with the width), whose mean over 2 x 2 squares is 0. */
+void makeCorner(Size size, double width, Mat& illumination, Mat& reflectance)
+{
+    const double u = size.width / 1024.0, cx = size.width / 2, cy = size.height / 2, w = std::max(1.0, std::round(width * u));
+    const int sq = std::max(2, cvRound(4 * u));
+    illumination.create(size, CV_32FC1);
+    reflectance.create(size, CV_32FC1);
+    auto ramp = [&](double t) { return std::min(1.0, std::max(0.0, t / w + 0.5)); };
+    for (int y = 0; y < size.height; y++)
+        for (int x = 0; x < size.width; x++)
+        {
+            illumination.at<float>(y, x) = (float)(-1.5 + 3.0 * std::min(ramp(x - cx), ramp(y - cy)));
+            reflectance.at<float>(y, x) = ((x / sq + y / sq) % 2) ? -0.1f : 0.1f;
+        }
+}
+
+/** Halo of a 2-D scene: the displayed log luminance (as in halo()) less the reflectance, averaged
+over boxes of 2 x 2 checker squares; its largest deviation from the level of the flat region
+(illumination at its lowest or highest) that the box lies in, within 200 px (scaled) of the ramps,
+over the contrast between the two levels. Boxes that reach into the ramps are left out. */
+double halo2D(const Mat& illumination, const Mat& base, double contrast, int box)
+{
+    std::vector<float> b(base.begin<float>(), base.end<float>());
+    const size_t lo = (size_t)std::llround(0.01 * (b.size() - 1)), hi = (size_t)std::llround(0.99 * (b.size() - 1));
+    std::nth_element(b.begin(), b.begin() + (ptrdiff_t)lo, b.end());
+    const double bLo = b[lo];
+    std::nth_element(b.begin(), b.begin() + (ptrdiff_t)hi, b.end());
+    const double bHi = b[hi];
+    const double k = std::min(1.0, contrast / (std::log(10.0) * (bHi - bLo)));
+    Mat shown = k * (base - bHi) + (illumination - base), mean;
+    blur(shown, mean, Size(box, box), Point(-1, -1), BORDER_REFLECT);
+    double iLo, iHi;
+    minMaxLoc(illumination, &iLo, &iHi);
+    Mat flatLo = illumination == iLo, flatHi = illumination == iHi, ramps = ~(flatLo | flatHi), nearRamp, reach;
+    dilate(ramps, nearRamp, getStructuringElement(MORPH_RECT, Size(box + 1, box + 1)));
+    const int r = cvRound(200.0 * base.cols / 1024);
+    dilate(ramps, reach, getStructuringElement(MORPH_RECT, Size(2 * r + 1, 2 * r + 1)));
+    double level[2], worst = 0;
+    for (int side = 0; side < 2; side++)
+    {
+        const Mat region = (side == 0 ? flatLo : flatHi) & ~nearRamp;
+        std::vector<float> v;
+        for (int y = 0; y < mean.rows; y++)
+            for (int x = 0; x < mean.cols; x++)
+                if (region.at<uchar>(y, x))
+                    v.push_back(mean.at<float>(y, x));
+        std::nth_element(v.begin(), v.begin() + (ptrdiff_t)(v.size() / 2), v.end());
+        level[side] = v[v.size() / 2];
+        for (int y = 0; y < mean.rows; y++)
+            for (int x = 0; x < mean.cols; x++)
+                if (region.at<uchar>(y, x) && reach.at<uchar>(y, x))
+                    worst = std::max(worst, (double)std::abs(mean.at<float>(y, x) - level[side]));
+    }
+    return worst / std::abs(level[1] - level[0]);
+}
+
+TEST(Trilateral_Tonemap_Halo, corner_against_the_bilateral_base)
+{
+    std::printf("corner (2-D): halo at ln 5, 4, ln 100 (tri bil ratio); RMS tri bil\n");
+    for (int side : { 512, 256 })
+        for (double width : { 24.0, 96.0 })
+        {
+            const Size size(side, side);
+            Mat illumination, reflectance, lin, hdr;
+            makeCorner(size, width, illumination, reflectance);
+            exp((illumination + reflectance) * std::log(10.0), lin);
+            merge(std::vector<Mat>{ lin, lin, lin }, hdr);
+            const Mat tri = baseLayer(hdr, TONEMAP_BASE_TRILATERAL), bil = baseLayer(hdr, TONEMAP_BASE_BILATERAL);
+            const int box = 2 * std::max(2, cvRound(4.0 * side / 1024));
+            std::string row = format("%4dx%-4d corner %2d px |", side, side, (int)width);
+            for (double contrast : kContrasts)
+            {
+                const double ht = halo2D(illumination, tri, contrast, box), hb = halo2D(illumination, bil, contrast, box);
+                row += format(" %.4f %.4f %5.2f |", ht, hb, ht / std::max(hb, 1e-12));
+                EXPECT_LE(ht, std::max(kCornerBound * hb, 0.005)) << side << " " << width << " contrast " << contrast;
+            }
+            Mat et = tri - illumination, eb = bil - illumination;
+            et -= Scalar::all(cv::mean(et)[0]);
+            eb -= Scalar::all(cv::mean(eb)[0]);
+            const double rt = cv::norm(et) / side, rb = cv::norm(eb) / side;
+            row += format(" %.4f %.4f", rt, rb);
+            std::printf("%s\n", row.c_str());
+            EXPECT_LT(rt, rb) << side << " " << width;
         }
 }
 

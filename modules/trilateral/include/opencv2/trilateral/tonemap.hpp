@@ -94,6 +94,20 @@ against the sky, the lead of a stained-glass window) is thereby split by the ran
 other step, part of it into the base, as a full-resolution range filter would. The pixel's own
 value takes part with the weight of the centre tap of the full-resolution filter,
 \f$1/(2\pi\sigma_{c\theta}^2)\f$, so that a pixel unlike every nearby sample stays its own base.
+
+**Near bends.** Beside a bend of the illumination (the foot or the top of a ramp, a ridge) the
+plane of the cell over the bend passes within the texture of the pixels on either side, so the range
+Gaussian cannot tell it from the plane of the pixel's own side, and a band appears. A cell is at a
+bend when its plane misses the filtered base of one of its four neighbours by more than
+\f$0.4\,\sigma_s\f$. At every pixel with such a cell among its 4 x 4 samples, each candidate is
+further weighted by how well it fits the pixels of the best of the pixel's four half-boxes (left,
+right, up, down: one cell deep from the pixel, two cells and a pixel across): with \f$e\f$ its mean
+squared residual over that box, \f$e_0\f$ the smallest of all candidates and \f$n\f$ the pixels of a
+box, by \f$\exp(-n\,(e - e_0) / 2(e_0 + (0.01\,\sigma_s)^2))\f$, a likelihood ratio with the best
+candidate's residual standing for the texture. The plane of the pixel's own side fits the box on
+that side; the plane over the bend fits none. For the minority levels the factor is at least
+\f$e^{-2}\f$, so that a structure narrower than a half-box, which no candidate fits over a box,
+keeps its own level. Away from bends the weights are those above.
 With \f$f = 1\f$ (\f$\sigma_{c\theta}\f$ below 4.5 pixels, or setReductionFactor(1)) the filter
 runs at full resolution.
 
@@ -102,10 +116,12 @@ the rules of §3.3. Here: the range scales are in decades as above; the filter r
 image, and the reduction (tent, inliers, minorities) and the upsampling (its tilts, minority
 samples and range scale) are this module's; the gradient range has the lower bounds above. On
 synthetic scenes (test_tonemap_halo.cpp prints the table) steps leave bands below 0.5% of the
-compressed contrast, ramps and ridges about a dozen reduced samples wide a quarter to a third of
-the bands of a bilateral base, a very gentle ramp (3 decades over 55 samples) 0.7 of them, and a
-steep ramp only one to four reduced samples wide (6 to 24 pixels at 1 MP) 0.5 to 3 times them,
-where a full-resolution filter leaves none.
+compressed contrast; ramps, ridges and valleys of 3 decades over 24 px at 1 MP leave a tenth to
+a quarter of the bands of a bilateral base (0.6 for 5 decades), 96-px ramps and ridges about a
+quarter; but a ramp or ridge narrower than a cell (6 px at 1 MP) leaves 1.2 to 1.4 times them,
+ramps one to four reduced samples wide at 0.26 MP (12 px) 0.6 to 0.9 times, and a very gentle
+ramp (3 decades over 55 samples) 0.7 to 0.8 times, where a full-resolution filter leaves none.
+The half-box test near bends is this module's as well.
 
 **Input.** CV_32FC3 linear BGR as for the other cv::Tonemap classes; CV_32FC1 (luminance only)
 and CV_32FC4 (BGRA, alpha ignored) are accepted too. The output is CV_32FC3 in [0, 1] (three
