@@ -3,13 +3,13 @@
 #  - standalone, from the repository's top-level CMakeLists.txt against an installed OpenCV.
 set(TRILATERAL_SHARED_DIR "${CMAKE_CURRENT_LIST_DIR}/../../../shared" CACHE PATH
     "Folder with the evaluation data (data/hdr, data/mesh); tests that need it are skipped when absent")
-include("${CMAKE_CURRENT_LIST_DIR}/cmake/kernel_isa_flags.cmake")
-trilateral_set_kernel_isa_flags("${CMAKE_CURRENT_LIST_DIR}/src")
 
 if(COMMAND ocv_define_module)
   set(the_description "Trilateral filter (Choudhury and Tumblin 2003) and its applications")
   set(CMAKE_CXX_STANDARD 17)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  # The tap loops, once per instruction set of CPU_DISPATCH, chosen at run time (kernels.dispatch.cpp).
+  ocv_add_dispatched_file(kernels SSE2 AVX2 AVX512_SKX)
   ocv_define_module(trilateral opencv_core opencv_imgproc opencv_photo WRAP python)
   # Optional: the Ceres solver for the mesh filter's least-squares vertex update.
   find_package(Ceres QUIET)
@@ -48,5 +48,8 @@ if(Ceres_FOUND)
 else()
   message(STATUS "trilateral: Ceres not found, the mesh filter's Ceres vertex update is disabled (Debian: libceres-dev)")
 endif()
+# The tap loops, once per instruction set, chosen at run time (kernels.dispatch.cpp), as in OpenCV.
+include("${CMAKE_CURRENT_LIST_DIR}/cmake/dispatch.cmake")
+trilateral_add_dispatched_file(opencv_trilateral "${CMAKE_CURRENT_LIST_DIR}/src" kernels SSE2 AVX2 AVX512_SKX)
 install(TARGETS opencv_trilateral LIBRARY DESTINATION lib ARCHIVE DESTINATION lib)
 install(DIRECTORY "${CMAKE_CURRENT_LIST_DIR}/include/opencv2" DESTINATION include/opencv4)

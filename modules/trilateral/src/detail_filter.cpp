@@ -23,10 +23,9 @@ void filterDetailField(const Layout& L, const Field<WT>& src, const Field<WT>& g
     CV_Assert(gtheta.components == C * D && radius.components == 1);
     out.create(C, n);
     const Window<WT> window(L, sigmaSpace, windowRadius);
-    const kernels::KernelTable<WT>& kern = kernels::table<WT>();
-    const WT negInv = (WT)negInvTwoSigma2(sigmaRange, C);
+    const WT scale = (WT)(negInvTwoSigma2(sigmaRange, C) * 1.4426950408889634074);   // log2(e)
 
-    forEachChunk(L, window, C + 1, [&](size_t line, int x0, int x1, const LineTaps<WT>& taps, WT* scratch) {
+    forEachChunk(L, window, [&](size_t line, int x0, int x1, const LineTaps<WT>& taps) {
         const ptrdiff_t lineStart = (ptrdiff_t)(line * W);
         // Only taps inside the largest region of the chunk can have a non-zero weight.
         int hmax = -1;
@@ -40,7 +39,6 @@ void filterDetailField(const Layout& L, const Field<WT>& src, const Field<WT>& g
         a.radius = radius.data;
         a.out = out.data;
         a.valid = valid.empty() ? nullptr : valid.data;
-        a.scratch = scratch;
         a.total = n;
         a.lineStart = lineStart;
         a.C = C;
@@ -49,8 +47,8 @@ void filterDetailField(const Layout& L, const Field<WT>& src, const Field<WT>& g
         a.x0 = x0;
         a.x1 = x1;
         a.taps = taps.row(taps.endForRadius[std::min(hmax, windowRadius)]);
-        a.negInvTwoSigma2 = negInv;
-        kern.filterDetailRow(a);
+        a.rangeScale = scale;
+        kernels::filterDetailRow(a);
     });
 }
 

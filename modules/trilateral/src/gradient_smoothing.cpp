@@ -12,6 +12,71 @@ namespace cv {
 namespace trilateral {
 namespace impl {
 
+namespace {
+
+//! Lines per work item of the pair method: fixed, though the results do not depend on it.
+enum { kBandLines = 64 };
+
+// A 2-D signal over the pairs of the half window, bands of lines in parallel. A band first runs
+// the reachY lines above it for their contributions to its lines only (the taps that reach the
+// band: a prefix of the half window), so every sample receives the same contributions in the same
+// order wherever the bands begin: the results depend neither on the bands nor on the threads.
+template<typename WT>
+void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>& valid, double sigmaSpace,
+                         int windowRadius, WT scale, Field<WT>& out)
+{
+    const int K = grad.components, H = L.size[0], W = L.width();
+    const size_t n = L.total;
+    const PairWindow<WT> window(L, sigmaSpace, windowRadius);
+    const int reach = window.reachY, T = window.count();
+    const int pad = window.reachX + 64;               // the widest vector of lanes past the ends
+    const ptrdiff_t stride = W + 2 * pad;
+    const size_t slot = (size_t)(K + 1) * stride;
+    const int bands = (H + kBandLines - 1) / kBandLines;
+    parallel_for_(Range(0, bands), [&](const Range& range) {
+        std::vector<WT> ring((size_t)(reach + 1) * slot);
+        std::vector<WT*> partner(reach + 1);
+        for (int b = range.start; b < range.end; b++)
+        {
+            const int y0 = b * kBandLines, y1 = std::min(H, y0 + kBandLines);
+            std::fill(ring.begin(), ring.end(), (WT)0);
+            for (int y = std::max(0, y0 - reach); y < y1; y++)
+            {
+                // The slot of line y + reach last held line y - 1, which is done.
+                WT* fresh = ring.data() + (size_t)((y + reach) % (reach + 1)) * slot;
+                std::fill(fresh, fresh + slot, (WT)0);
+                for (int d = 0; d <= reach; d++)
+                    partner[d] = ring.data() + (size_t)((y + d) % (reach + 1)) * slot + pad;
+                // Taps that stay inside the signal (dy <= H - 1 - y) and, above the band, reach it.
+                int t0 = 0, t1 = T;
+                while (t0 < T && window.dy[t0] > H - 1 - y)
+                    t0++;
+                if (y < y0)
+                    while (t1 > t0 && window.dy[t1 - 1] < y0 - y)
+                        t1--;
+                kernels::GradientPairArgs<WT> a;
+                a.grad = grad.data;
+                a.out = y >= y0 ? out.data : nullptr;
+                a.valid = valid.empty() ? nullptr : valid.data;
+                a.total = n;
+                a.lineStart = (ptrdiff_t)y * W;
+                a.K = K;
+                a.width = W;
+                a.x0 = 0;
+                a.x1 = W;
+                a.taps = window.row(t0, t1);
+                a.dy = window.dy.data() + t0;
+                a.partner = partner.data();
+                a.partnerStride = stride;
+                a.rangeScale = scale;
+                kernels::smoothGradientPairRow(a);
+            }
+        }
+    });
+}
+
+} // namespace
+
 template<typename WT>
 void smoothGradientField(const Layout& L, const Field<WT>& grad, int channels, const Field<WT>& valid,
                          double sigmaSpace, double sigmaGradient, int windowRadius, Field<WT>& out)
@@ -19,31 +84,36 @@ void smoothGradientField(const Layout& L, const Field<WT>& grad, int channels, c
     const int K = grad.components, W = L.width();
     const size_t n = L.total;
     out.create(K, n);
-    const Window<WT> window(L, sigmaSpace, windowRadius);
-    const kernels::KernelTable<WT>& kern = kernels::table<WT>();
-    const WT negInv = (WT)negInvTwoSigma2(sigmaGradient, channels);
-
-    forEachChunk(L, window, K + 1, [&](size_t line, int x0, int x1, const LineTaps<WT>& taps, WT* scratch) {
-        kernels::GradientRowArgs<WT> a;
-        a.grad = grad.data;
-        a.out = out.data;
-        a.valid = valid.empty() ? nullptr : valid.data;
-        a.scratch = scratch;
-        a.total = n;
-        a.lineStart = (ptrdiff_t)(line * W);
-        a.K = K;
-        a.width = W;
-        a.x0 = x0;
-        a.x1 = x1;
-        a.taps = taps.all();
-        a.negInvTwoSigma2 = negInv;
-        kern.smoothGradientRow(a);
-        if (!valid.empty())
-            for (int x = x0; x < x1; x++)
-                if (valid.data[a.lineStart + x] == 0)
+    const WT scale = (WT)(negInvTwoSigma2(sigmaGradient, channels) * 1.4426950408889634074);   // log2(e)
+    if (L.ndims == 2 && K <= 8)
+        smoothGradientPairs(L, grad, valid, sigmaSpace, windowRadius, scale, out);
+    else
+    {
+        const Window<WT> window(L, sigmaSpace, windowRadius);
+        forEachChunk(L, window, [&](size_t line, int x0, int x1, const LineTaps<WT>& taps) {
+            kernels::GradientRowArgs<WT> a;
+            a.grad = grad.data;
+            a.out = out.data;
+            a.valid = valid.empty() ? nullptr : valid.data;
+            a.total = n;
+            a.lineStart = (ptrdiff_t)(line * W);
+            a.K = K;
+            a.width = W;
+            a.x0 = x0;
+            a.x1 = x1;
+            a.taps = taps.all();
+            a.rangeScale = scale;
+            kernels::smoothGradientRow(a);
+        });
+    }
+    // Missing samples: their result is defined as 0 (their sums hold nothing meaningful).
+    if (!valid.empty())
+        parallel_for_(Range(0, (int)L.lines()), [&](const Range& range) {
+            for (size_t i = (size_t)range.start * W; i < (size_t)range.end * W; i++)
+                if (valid.data[i] == 0)
                     for (int k = 0; k < K; k++)
-                        out.data[(size_t)k * n + a.lineStart + x] = 0;
-    });
+                        out.data[(size_t)k * n + i] = 0;
+        });
 }
 
 template void smoothGradientField<float>(const Layout&, const Field<float>&, int, const Field<float>&, double, double, int, Field<float>&);

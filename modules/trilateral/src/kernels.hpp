@@ -5,10 +5,11 @@
 #ifndef OPENCV_TRILATERAL_KERNELS_HPP
 #define OPENCV_TRILATERAL_KERNELS_HPP
 
-// The inner loops of the two weighted-average stages. This header is included by translation
-// units compiled for different instruction sets (kernels_*.cpp), so it declares plain data only
-// and includes no OpenCV header: an inline function instantiated there with AVX2 code could
-// otherwise be picked by the linker for callers on any CPU.
+// The arguments of the tap loops of the two weighted-average stages, and the functions that run
+// them on the best instruction set of the CPU. The loops (kernels.simd.hpp) are compiled once per
+// instruction set and chosen per call by kernels.dispatch.cpp with OpenCV's CV_CPU_DISPATCH, so
+// OPENCV_CPU_DISABLE and cv::setUseOptimized() select them as they select OpenCV's own code. This
+// header is included by every one of those translation units: plain data only.
 
 #include <cstddef>
 
@@ -21,67 +22,81 @@ increasing Chebyshev norm (so the taps of a square of half-width h are a prefix)
 template<typename WT>
 struct TapRow
 {
-    const ptrdiff_t* delta;  //!< element offset of the tap
-    const int* dx;           //!< its offset along the innermost axis
-    const WT* weight;        //!< domain weight c(zeta)
-    const WT* cheb;          //!< Chebyshev norm of zeta
-    const WT* zeta;          //!< D components per tap, innermost axis first
-    int count;
+    const ptrdiff_t* delta;    //!< element offset of the tap
+    const int* dx;             //!< its offset along the innermost axis
+    const WT* logWeight;       //!< log2 of the domain weight c(zeta)
+    const WT* cheb;            //!< Chebyshev norm of zeta
+    const WT* zeta;            //!< D components per tap, innermost axis first
+    const int* endForRadius;   //!< endForRadius[h], h = 0..maxRadius: number of taps with norm <= h
+    int count;                 //!< taps in use (a prefix)
+    int maxRadius;
 };
 
-/** One chunk [x0, x1) of one line of the gradient smoothing (Eqs. 4-5). */
+/** One chunk [x0, x1) of one line of the gradient smoothing (Eqs. 4-5): out = sum w g / sum w,
+w = c(zeta) exp(-|g(x+zeta) - g(x)|^2 / (2 sigma^2 C)). */
 template<typename WT>
 struct GradientRowArgs
 {
-    const WT* grad;          //!< K planes of `total` samples
-    WT* out;                 //!< K planes
-    const WT* valid;         //!< nullptr, or one 0/1 plane
-    WT* scratch;             //!< (K + 1) * (x1 - x0) elements
+    const WT* grad;            //!< K planes of `total` samples
+    WT* out;                   //!< K planes
+    const WT* valid;           //!< nullptr, or one 0/1 plane
     size_t total;
-    ptrdiff_t lineStart;     //!< element index of x = 0 of the line
+    ptrdiff_t lineStart;       //!< element index of x = 0 of the line
     int K, width, x0, x1;
     TapRow<WT> taps;
-    WT negInvTwoSigma2;      //!< -1 / (2 sigma^2 C): the channel mean is folded in
+    WT rangeScale;             //!< -log2(e) / (2 sigma^2 C): the channel mean is folded in
 };
 
-/** One chunk [x0, x1) of one line of the detail filter (Eqs. 6-9). */
+/** One line of the gradient smoothing of a 2-D signal over the pairs of the half window (dy > 0,
+or dy = 0 and dx > 0): each pair's weight adds to the sums of both of its samples. The sums of the
+partners (line y + dy) stay in `partner` until their line is complete. */
+template<typename WT>
+struct GradientPairArgs
+{
+    const WT* grad;            //!< K planes of `total` samples
+    WT* out;                   //!< K planes; nullptr: only the partners' sums are wanted
+    const WT* valid;           //!< nullptr, or one 0/1 plane
+    size_t total;
+    ptrdiff_t lineStart;
+    int K, width, x0, x1;      //!< x0 = 0, x1 = width: whole lines
+    TapRow<WT> taps;           //!< the half window's taps for this line (delta, dx, logWeight)
+    const int* dy;             //!< line offset of each tap
+    WT* const* partner;        //!< partner[d]: the sums of line y + d, K + 1 rows (weights, then the
+                               //!< K weighted sums) of partnerStride values, column x at index x,
+                               //!< padded so that columns -dxMax - 64 .. width + dxMax + 64 exist
+    ptrdiff_t partnerStride;
+    WT rangeScale;
+};
+
+/** One chunk [x0, x1) of one line of the detail filter (Eqs. 6-9): out = I + sum w d / sum w,
+d = I(x+zeta) - (I(x) + G(x) zeta), w = c(zeta) exp(-|d|^2 / (2 sigma^2 C)) where the sample's
+region radius >= |zeta|_inf, else 0. */
 template<typename WT>
 struct DetailRowArgs
 {
-    const WT* src;           //!< C planes
-    const WT* grad;          //!< C*D planes of G_theta
-    const WT* radius;        //!< one plane: region half-width per sample
-    WT* out;                 //!< C planes
-    const WT* valid;         //!< nullptr, or one 0/1 plane
-    WT* scratch;             //!< (C + 1) * (x1 - x0) elements
+    const WT* src;             //!< C planes
+    const WT* grad;            //!< C*D planes of G_theta
+    const WT* radius;          //!< one plane: region half-width per sample (-1: missing sample)
+    WT* out;                   //!< C planes
+    const WT* valid;           //!< nullptr, or one 0/1 plane
     size_t total;
     ptrdiff_t lineStart;
     int C, D, width, x0, x1;
-    TapRow<WT> taps;         //!< limited to the largest radius of the chunk
-    WT negInvTwoSigma2;
+    TapRow<WT> taps;           //!< limited to the largest radius of the chunk
+    WT rangeScale;
 };
 
-template<typename WT>
-struct KernelTable
-{
-    void (*smoothGradientRow)(const GradientRowArgs<WT>&);
-    void (*filterDetailRow)(const DetailRowArgs<WT>&);
-    const char* isa;
-    bool compiled;           //!< false when the build did not enable this instruction set
-};
+void smoothGradientRow(const GradientRowArgs<float>& a);
+void smoothGradientRow(const GradientRowArgs<double>& a);
+void smoothGradientPairRow(const GradientPairArgs<float>& a);
+void smoothGradientPairRow(const GradientPairArgs<double>& a);
+void filterDetailRow(const DetailRowArgs<float>& a);
+void filterDetailRow(const DetailRowArgs<double>& a);
 
-#define TRILATERAL_DECLARE_KERNELS(ns) \
-    namespace ns { \
-    KernelTable<float> table32f(); \
-    KernelTable<double> table64f(); \
-    }
-
-TRILATERAL_DECLARE_KERNELS(baseline)
-TRILATERAL_DECLARE_KERNELS(avx2)
-TRILATERAL_DECLARE_KERNELS(avx512)
-
-/** The best table for this CPU (respects OPENCV_CPU_DISABLE via cv::checkHardwareSupport). */
-template<typename WT> const KernelTable<WT>& table();
+//! The instruction set the calls above run on now ("AVX2", "BASELINE", ...).
+const char* dispatchedPath();
+//! The instruction sets compiled in, best first, comma-separated ("AVX512_SKX, AVX2, BASELINE").
+const char* compiledPaths();
 
 }}} // namespace cv::trilateral::kernels
 

@@ -2,501 +2,654 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// Inner loops of the trilateral filter. Included once per instruction set by kernels_<isa>.cpp
-// with TRILATERAL_ISA naming the namespace; the loops are written so that the compiler
-// vectorises them along the innermost axis (no exp() call per tap). Away from the ends of a line
-// the samples go in register blocks with the taps inside; near the ends, and for channel counts
-// without a compiled-in kernel, tap outer and samples inner.
+// The tap loops of the gradient smoothing (Eqs. 4-5) and of the detail filter (Eqs. 6-9), written
+// once with OpenCV's universal intrinsics and compiled for every instruction set the build
+// dispatches to (kernels.dispatch.cpp). All of them run on one loop skeleton: register blocks of
+// one vector of samples with the taps inside; in a block whose taps leave the line, those taps are
+// loaded lane by lane and the lanes outside get weight 0, so that every sample goes through the
+// same operations wherever it lies in its line.
 
-#ifndef TRILATERAL_ISA
-#error "define TRILATERAL_ISA before including kernels.simd.hpp"
-#endif
-
+#include "opencv2/core/hal/intrin.hpp"
 #include "kernels.hpp"
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
-#if defined(__GNUC__)
-#  define TRI_INLINE inline __attribute__((always_inline))
-#  if defined(__clang__)
-#    define TRI_IVDEP _Pragma("clang loop vectorize(assume_safety)")
-#  else
-#    define TRI_IVDEP _Pragma("GCC ivdep")
-#  endif
-#else
-#  define TRI_INLINE inline
-#  define TRI_IVDEP
-#endif
+// This file is compiled once per instruction set: its helpers stay in an unnamed namespace inside
+// the per-set namespace, and it instantiates no standard-library template, so that the linker
+// cannot merge a copy compiled for one instruction set into code that runs on another.
 
 namespace cv {
 namespace trilateral {
 namespace kernels {
-namespace TRILATERAL_ISA {
+CV_CPU_OPTIMIZATION_NAMESPACE_BEGIN
+
+void smoothGradientRow(const GradientRowArgs<float>& a);
+void smoothGradientRow(const GradientRowArgs<double>& a);
+void smoothGradientPairRow(const GradientPairArgs<float>& a);
+void smoothGradientPairRow(const GradientPairArgs<double>& a);
+void filterDetailRow(const DetailRowArgs<float>& a);
+void filterDetailRow(const DetailRowArgs<double>& a);
+const char* pathName();
+
+#ifndef CV_CPU_OPTIMIZATION_DECLARATIONS_ONLY
+
 namespace {
 
-// exp(x) for x <= 0 (clamped below so that the result stays a normal number): Cody-Waite range
-// reduction and a polynomial, with 2^n built in the exponent bits. The rounding to nearest uses
-// the 1.5*2^m trick, so no float-to-int conversion is needed and every step vectorises.
-TRI_INLINE float expNeg(float x)
+enum { kMaxComponents = 4 * 32 };   // C * D: 4 channels, CV_MAX_DIM axes
+
+inline int imin(int a, int b) { return a < b ? a : b; }
+inline int imax(int a, int b) { return a > b ? a : b; }
+
+// ---- exp2 of a non-positive argument -----------------------------------------------------------
+// The weights are c(zeta) exp(-q) = 2^y with y = log2 c(zeta) - q log2(e): one exponential of a
+// sum instead of a product of two. 2^y = 2^n 2^f with n = round(y) put into the exponent bits and
+// f in [-1/2, 1/2]; y is clamped so that the result stays a normal number (2^-125 is nothing next
+// to the centre tap's weight 1).
+// float: 2^f by a degree-5 polynomial fitted for relative error (Chebyshev weights 1/2^f on
+// [-1/2, 1/2]), at most 3.1e-7 relative in float arithmetic (against 2e-5 in the reference tests);
+// double: the Taylor series of e^(f ln 2) to degree 12, truncation error below 2e-16.
+const float kExp2F[6] = {1.0000000492e+00f, 6.9314700270e-01f, 2.4022224280e-01f,
+                         5.5507121807e-02f, 9.6701760020e-03f, 1.3260921427e-03f};
+
+inline double exp2Coeff(int k)
 {
-    x = x < -87.0f ? -87.0f : x;
-    const float magic = 12582912.0f;                       // 1.5 * 2^23
-    const float t = x * 1.44269504088896341f + magic;      // low mantissa bits hold round(x*log2(e))
-    const float fn = t - magic;
-    uint32_t bits;
-    const float biased = t + 127.0f;
-    std::memcpy(&bits, &biased, sizeof(bits));
-    bits <<= 23;
-    float scale;
-    std::memcpy(&scale, &bits, sizeof(scale));
-    float r = x - fn * 0.693359375f;
-    r = r - fn * -2.12194440e-4f;
-    float p = 1.9875691500e-4f;
-    p = p * r + 1.3981999507e-3f;
-    p = p * r + 8.3334519073e-3f;
-    p = p * r + 4.1665795894e-2f;
-    p = p * r + 1.6666665459e-1f;
-    p = p * r + 5.0000001201e-1f;
-    return (p * r * r + r + 1.0f) * scale;
+    double c = 1;
+    for (int i = 1; i <= k; i++)
+        c *= 0.69314718055994530942 / i;
+    return c;
 }
 
-TRI_INLINE double expNeg(double x)
+//! Scalar operations, for builds without vectors of WT (then the only path).
+template<typename T>
+struct ScalarOps
 {
-    x = x < -708.0 ? -708.0 : x;
-    const double magic = 6755399441055744.0;               // 1.5 * 2^52
-    const double t = x * 1.4426950408889634074 + magic;
-    const double fn = t - magic;
-    uint64_t bits;
-    const double biased = t + 1023.0;
-    std::memcpy(&bits, &biased, sizeof(bits));
-    bits <<= 52;
-    double scale;
-    std::memcpy(&scale, &bits, sizeof(scale));
-    double r = x - fn * 6.93145751953125e-1;
-    r = r - fn * 1.42860682030941723212e-6;
-    // Taylor series to degree 12: |r| <= 0.347 keeps the truncation below 2e-16.
-    double p = 1.0 / 479001600.0;
-    p = p * r + 1.0 / 39916800.0;
-    p = p * r + 1.0 / 3628800.0;
-    p = p * r + 1.0 / 362880.0;
-    p = p * r + 1.0 / 40320.0;
-    p = p * r + 1.0 / 5040.0;
-    p = p * r + 1.0 / 720.0;
-    p = p * r + 1.0 / 120.0;
-    p = p * r + 1.0 / 24.0;
-    p = p * r + 1.0 / 6.0;
-    p = p * r + 0.5;
-    p = p * r + 1.0;
-    p = p * r + 1.0;
-    return p * scale;
+    typedef T V;
+    enum { lanes = 1 };
+    static inline V load(const T* p) { return *p; }
+    static inline void store(T* p, V v) { *p = v; }
+    static inline V all(T v) { return v; }
+    static inline V zero() { return 0; }
+    static inline V fma(V a, V b, V c) { return a * b + c; }
+    static inline V selectGE(V a, V b, V x) { return a >= b ? x : (T)0; }
+    static inline V exp2(V y);
+};
+
+template<>
+inline float ScalarOps<float>::exp2(float y)
+{
+    y = y < -125.0f ? -125.0f : y;
+    const float n = std::nearbyint(y);
+    const float f = y - n;
+    float p = kExp2F[5];
+    for (int k = 4; k >= 0; k--)
+        p = p * f + kExp2F[k];
+    int32_t pb;
+    std::memcpy(&pb, &p, sizeof(pb));
+    pb += (int32_t)n * (1 << 23);
+    std::memcpy(&p, &pb, sizeof(p));
+    return p;
 }
 
-// Valid sample range [lo, hi) of the chunk, relative to x0, for a tap with innermost offset dx.
-TRI_INLINE bool tapRange(int x0, int x1, int width, int dx, int& lo, int& hi)
+template<>
+inline double ScalarOps<double>::exp2(double y)
 {
-    lo = (x0 > -dx ? x0 : -dx) - x0;
-    const int e = width - dx;
-    hi = (x1 < e ? x1 : e) - x0;
-    return lo < hi;
+    y = y < -1020.0 ? -1020.0 : y;
+    const double n = std::nearbyint(y);
+    const double f = y - n;
+    double p = exp2Coeff(12);
+    for (int k = 11; k >= 0; k--)
+        p = p * f + exp2Coeff(k);
+    int64_t pb;
+    std::memcpy(&pb, &p, sizeof(pb));
+    pb += (int64_t)n * ((int64_t)1 << 52);
+    std::memcpy(&p, &pb, sizeof(p));
+    return p;
 }
 
-enum { kMaxComponents = 4 * 32 };
-
-// Bytes of the samples of a register block: one vector for AVX2 and AVX-512, two for SSE/NEON
-// (measured with GCC 12: one 16-byte vector ran 3x slower than the tap-outer loops for one
-// channel, two 64-byte vectors 10x slower).
-#if defined(__AVX512F__)
-enum { kBlockBytes = 64 };
+#if CV_SIMD
+struct VecOps32
+{
+    typedef float T;
+    typedef v_float32 V;
+    enum { lanes = v_float32::nlanes };
+    static inline V load(const float* p) { return vx_load(p); }
+    static inline void store(float* p, const V& v) { v_store(p, v); }
+    static inline V all(float v) { return vx_setall_f32(v); }
+    static inline V zero() { return vx_setzero_f32(); }
+    static inline V fma(const V& a, const V& b, const V& c) { return v_fma(a, b, c); }
+    static inline V selectGE(const V& a, const V& b, const V& x) { return v_select(a >= b, x, zero()); }
+    static CV_ALWAYS_INLINE V exp2(V y)
+    {
+        y = v_max(y, all(-125.0f));
+        const v_int32 n = v_round(y);
+        const V f = y - v_cvt_f32(n);
+        V p = fma(all(kExp2F[5]), f, all(kExp2F[4]));
+        p = fma(p, f, all(kExp2F[3]));
+        p = fma(p, f, all(kExp2F[2]));
+        p = fma(p, f, all(kExp2F[1]));
+        p = fma(p, f, all(kExp2F[0]));
+        return v_reinterpret_as_f32(v_reinterpret_as_s32(p) + v_shl<23>(n));
+    }
+};
+typedef VecOps32 Ops32;
 #else
-enum { kBlockBytes = 32 };
+typedef ScalarOps<float> Ops32;
 #endif
 
-/** The part [b0, b1) of a chunk where every tap is inside the line, as whole register blocks of
-`block` samples: the whole-block loops need no per-tap bounds. False when a tap misses the chunk
-altogether (a line shorter than the window), or no whole block fits. */
-template<typename WT>
-bool blockedSpan(const TapRow<WT>& taps, int x0, int x1, int width, int block, int& b0, int& b1)
+#if CV_SIMD_64F
+struct VecOps64
 {
-    b0 = 0;
-    b1 = x1 - x0;
-    for (int t = 0; t < taps.count; t++)
+    typedef double T;
+    typedef v_float64 V;
+    enum { lanes = v_float64::nlanes };
+    static inline V load(const double* p) { return vx_load(p); }
+    static inline void store(double* p, const V& v) { v_store(p, v); }
+    static inline V all(double v) { return vx_setall_f64(v); }
+    static inline V zero() { return vx_setzero_f64(); }
+    static inline V fma(const V& a, const V& b, const V& c) { return v_fma(a, b, c); }
+    static inline V selectGE(const V& a, const V& b, const V& x) { return v_select(a >= b, x, zero()); }
+    static CV_ALWAYS_INLINE V exp2(V y)
     {
-        int lo, hi;
-        if (!tapRange(x0, x1, width, taps.dx[t], lo, hi))
-            return false;
-        b0 = lo > b0 ? lo : b0;
-        b1 = hi < b1 ? hi : b1;
+        // Rounding by adding and subtracting 1.5 * 2^52 leaves n in the low bits of the sum.
+        const V magic = all(6755399441055744.0);
+        y = v_max(y, all(-1020.0));
+        const V t = y + magic;
+        const V f = y - (t - magic);
+        V p = all(exp2Coeff(12));
+        for (int k = 11; k >= 0; k--)
+            p = fma(p, f, all(exp2Coeff(k)));
+        return v_reinterpret_as_f64(v_reinterpret_as_s64(p) + v_shl<52>(v_reinterpret_as_s64(t)));
     }
-    b1 = b0 + (b1 > b0 ? (b1 - b0) / block * block : 0);
-    return b1 > b0;
+};
+typedef VecOps64 Ops64;
+#else
+typedef ScalarOps<double> Ops64;
+#endif
+
+// ---- lanes of the blocks that touch the ends of a line ----------------------------------------
+
+//! Loads taps that are inside the line for every lane.
+template<class O>
+struct WholeLoad
+{
+    inline typename O::V operator()(const typename O::T* p) const { return O::load(p); }
+};
+
+//! Loads lanes [lo, hi) of p, 0 in the others, reading p[lo..hi) only.
+template<class O>
+struct PartialLoad
+{
+    int lo, hi;
+    inline typename O::V operator()(const typename O::T* p) const
+    {
+        typename O::T buf[O::lanes];
+        for (int i = 0; i < O::lanes; i++)
+            buf[i] = i >= lo && i < hi ? p[i] : (typename O::T)0;
+        return O::load(buf);
+    }
+};
+
+//! 1 in lanes [lo, hi), 0 in the others.
+template<class O>
+inline typename O::V laneMask(int lo, int hi)
+{
+    typename O::T buf[O::lanes];
+    for (int i = 0; i < O::lanes; i++)
+        buf[i] = i >= lo && i < hi ? (typename O::T)1 : (typename O::T)0;
+    return O::load(buf);
 }
 
-// Writes the sums of the block at j0 where the span loops keep theirs: the weight sum, then the P
-// weighted sums, in planes of n samples of a.scratch.
-template<typename WT, int P, int B>
-TRI_INLINE void storeBlock(WT* scratch, int n, int j0, const WT (&sumW)[B], const WT (&acc)[P][B])
+//! Stores the first m lanes of v at p.
+template<class O>
+inline void storeLanes(typename O::T* p, const typename O::V& v, int m)
 {
-    for (int j = 0; j < B; j++)
-        scratch[j0 + j] = sumW[j];
-    for (int p = 0; p < P; p++)
-        for (int j = 0; j < B; j++)
-            scratch[(size_t)(p + 1) * n + j0 + j] = acc[p][j];
+    if (m == O::lanes)
+    {
+        O::store(p, v);
+        return;
+    }
+    typename O::T buf[O::lanes];
+    O::store(buf, v);
+    for (int i = 0; i < m; i++)
+        p[i] = buf[i];
+}
+
+// ---- the loop skeleton --------------------------------------------------------------------------
+// A stage S holds the sums of one block of samples (a local object: the compiler keeps its sums
+// in registers) and provides
+//   begin(base, xs, m, ld)   the centre values: lanes [0, m) from element index base, at x = xs,
+//   tapEnd(), selectFrom()   the block's taps are [0, tapEnd()); from selectFrom() on, the weight
+//                            is also gated per lane (the detail filter's region test),
+//   tap<SELECT, KEEP>(t, off, ld, keep)   adds tap t, whose neighbour of lane 0 is element off,
+//                            read through ld; with KEEP the weight is multiplied by keep (0 in
+//                            lanes whose neighbour is missing or outside the line),
+//   finish(base, m)          writes the block's results.
+// The stages copy what their loops read out of the argument structures: the vector stores of the
+// pair stage may alias anything, and would otherwise force a reload at every tap.
+
+template<class O, class S, bool MASK, bool SELECT, bool EDGE>
+CV_ALWAYS_INLINE void tapRange(S& s, const TapRow<typename O::T>& taps, const typename O::T* valid, ptrdiff_t base,
+                     int xs, int width, int m, int t0, int t1)
+{
+    typedef typename O::V V;
+    const ptrdiff_t* delta = taps.delta;
+    const int* dxs = taps.dx;
+    for (int t = t0; t < t1; t++)
+    {
+        const ptrdiff_t off = base + delta[t];
+        if (EDGE)
+        {
+            // Lanes whose neighbour x + dx lies inside the line.
+            const int dx = dxs[t];
+            const int lo = imax(0, -dx - xs), hi = imin(m, width - dx - xs);
+            if (lo >= hi)
+                continue;
+            if (lo > 0 || hi < O::lanes)
+            {
+                const PartialLoad<O> ld = {lo, hi};
+                s.template tap<SELECT, true>(t, off, ld, MASK ? ld(valid + off) : laneMask<O>(lo, hi));
+                continue;
+            }
+        }
+        const WholeLoad<O> ld;
+        if (MASK)
+            s.template tap<SELECT, true>(t, off, ld, ld(valid + off));
+        else
+            s.template tap<SELECT, false>(t, off, ld, V());
+    }
+}
+
+template<class O, class S, bool MASK, bool EDGE, class Args>
+CV_ALWAYS_INLINE void runBlock(const Args& a, ptrdiff_t base, int xs, int m)
+{
+    S s(a);
+    if (EDGE && m < O::lanes)
+        s.begin(base, xs, m, PartialLoad<O>{0, m});
+    else
+        s.begin(base, xs, m, WholeLoad<O>());
+    const int end = s.tapEnd(), sel = imin(s.selectFrom(), end);
+    tapRange<O, S, MASK, false, EDGE>(s, a.taps, a.valid, base, xs, a.width, m, 0, sel);
+    tapRange<O, S, MASK, true, EDGE>(s, a.taps, a.valid, base, xs, a.width, m, sel, end);
+    s.finish(base, m);
+}
+
+//! Runs stage S over the chunk [x0, x1) of a line: whole vectors of samples whose taps all stay
+//! inside the line the fast way, the others (near the ends, and a last partial vector) lane-wise.
+template<class O, class S, bool MASK, class Args>
+void runChunk(const Args& a)
+{
+    const int n = a.x1 - a.x0;
+    int dxMin = 0, dxMax = 0;
+    for (int t = 0; t < a.taps.count; t++)
+    {
+        dxMin = imin(dxMin, a.taps.dx[t]);
+        dxMax = imax(dxMax, a.taps.dx[t]);
+    }
+    // The samples j of the chunk with 0 <= x0 + j + dx < width for every tap.
+    const int b0 = imax(0, -dxMin - a.x0), b1 = imin(n, a.width - dxMax - a.x0);
+    for (int j = 0; j < n; j += O::lanes)
+    {
+        const ptrdiff_t base = a.lineStart + a.x0 + j;
+        if (j >= b0 && j + O::lanes <= b1)
+            runBlock<O, S, MASK, false>(a, base, a.x0 + j, O::lanes);
+        else
+            runBlock<O, S, MASK, true>(a, base, a.x0 + j, imin(O::lanes, n - j));
+    }
 }
 
 // ---- Eqs. 4-5: bilateral smoothing of the gradient field ---------------------------------------
-// KC is the compile-time number of components (0: use a.K).
+// KC: compile-time number of components K = C D (0: at run time).
 
-// The samples [s0, s1) of the chunk, tap outer and samples inner, accumulated in a.scratch.
-template<typename WT, int KC, bool MASK>
-void smoothGradientSpan(const GradientRowArgs<WT>& a, int s0, int s1)
+template<class O, int KC>
+struct GradientStage
 {
-    const int K = KC > 0 ? KC : a.K;
-    const int n = a.x1 - a.x0;
-    WT* sumW = a.scratch;
-    WT* acc[KC > 0 ? KC : kMaxComponents];
-    const WT* centre[KC > 0 ? KC : kMaxComponents];
-    for (int k = 0; k < K; k++)
+    typedef typename O::T T;
+    typedef typename O::V V;
+    enum { KMAX = KC > 0 ? KC : kMaxComponents };
+
+    const int K, count;
+    const T* grad;
+    T* out;
+    const size_t total;
+    const T* logWeight;
+    const V scale;
+    V cen[KMAX], acc[KMAX], sum;
+
+    explicit GradientStage(const GradientRowArgs<T>& a)
+        : K(KC > 0 ? KC : a.K), count(a.taps.count), grad(a.grad), out(a.out), total(a.total),
+          logWeight(a.taps.logWeight), scale(O::all(a.rangeScale)) {}
+
+    template<class L>
+    CV_ALWAYS_INLINE void begin(ptrdiff_t base, int, int, const L& ld)
     {
-        acc[k] = a.scratch + (size_t)(k + 1) * n;
-        centre[k] = a.grad + (size_t)k * a.total + a.lineStart + a.x0;
-    }
-    for (int t = 0; t < a.taps.count; t++)
-    {
-        int lo, hi;
-        if (!tapRange(a.x0, a.x1, a.width, a.taps.dx[t], lo, hi))
-            continue;
-        lo = lo > s0 ? lo : s0;
-        hi = hi < s1 ? hi : s1;
-        const ptrdiff_t off = a.lineStart + a.taps.delta[t] + a.x0;
-        const WT c = a.taps.weight[t];
-        const WT* nb[KC > 0 ? KC : kMaxComponents];
         for (int k = 0; k < K; k++)
-            nb[k] = a.grad + (size_t)k * a.total + off;
-        const WT* m = MASK ? a.valid + off : nullptr;
-        // With KC > 0, K is a compile-time constant: the component loops unroll and the sample
-        // loop vectorises.
-        TRI_IVDEP
-        for (int j = lo; j < hi; j++)
         {
-            WT d2 = 0;
-            for (int k = 0; k < K; k++)
-            {
-                const WT e = nb[k][j] - centre[k][j];
-                d2 += e * e;
-            }
-            WT w = c * expNeg(d2 * a.negInvTwoSigma2);
-            if (MASK)
-                w *= m[j];
-            sumW[j] += w;
-            for (int k = 0; k < K; k++)
-                acc[k][j] += w * nb[k][j];
+            cen[k] = ld(grad + (size_t)k * total + base);
+            acc[k] = O::zero();
         }
+        sum = O::zero();
+    }
+    inline int tapEnd() const { return count; }
+    inline int selectFrom() const { return count; }
+
+    template<bool SELECT, bool KEEP, class L>
+    CV_ALWAYS_INLINE void tap(int t, ptrdiff_t off, const L& ld, const V& keep)
+    {
+        V nb[KMAX];
+        V d2 = O::zero();
+        for (int k = 0; k < K; k++)
+        {
+            nb[k] = ld(grad + (size_t)k * total + off);
+            const V e = nb[k] - cen[k];
+            d2 = O::fma(e, e, d2);
+        }
+        V w = O::exp2(O::fma(d2, scale, O::all(logWeight[t])));
+        if (KEEP)
+            w = w * keep;
+        sum = sum + w;
+        for (int k = 0; k < K; k++)
+            acc[k] = O::fma(w, nb[k], acc[k]);
+    }
+
+    CV_ALWAYS_INLINE void finish(ptrdiff_t base, int m)
+    {
+        for (int k = 0; k < K; k++)
+            storeLanes<O>(out + (size_t)k * total + base, acc[k] / sum, m);
+    }
+};
+
+template<class O, int KC>
+void smoothGradientRowK(const GradientRowArgs<typename O::T>& a)
+{
+    if (a.valid)
+        runChunk<O, GradientStage<O, KC>, true>(a);
+    else
+        runChunk<O, GradientStage<O, KC>, false>(a);
+}
+
+template<class O>
+void smoothGradientRowT(const GradientRowArgs<typename O::T>& a)
+{
+    // 2-D signals go to the pair stage: here K = C D for 1-D and 3-D, the rest at run time.
+    switch (a.K)
+    {
+    case 1:  smoothGradientRowK<O, 1>(a); break;
+    case 2:  smoothGradientRowK<O, 2>(a); break;
+    case 3:  smoothGradientRowK<O, 3>(a); break;
+    case 4:  smoothGradientRowK<O, 4>(a); break;
+    case 6:  smoothGradientRowK<O, 6>(a); break;
+    case 9:  smoothGradientRowK<O, 9>(a); break;
+    case 12: smoothGradientRowK<O, 12>(a); break;
+    default: smoothGradientRowK<O, 0>(a); break;
     }
 }
 
-// The samples [b0, b1) (whole blocks, every tap inside), one register block at a time with the
-// taps inside: the sums stay in registers instead of going through memory at every tap. Each
-// sample sees the taps in the same order as in smoothGradientSpan, so the results are the same.
-template<typename WT, int KC, bool MASK>
-void smoothGradientBlocks(const GradientRowArgs<WT>& a, int b0, int b1)
-{
-    enum { B = kBlockBytes / (int)sizeof(WT) };
-    const int n = a.x1 - a.x0;
-    const ptrdiff_t base = a.lineStart + a.x0;
-    for (int j0 = b0; j0 < b1; j0 += B)
-    {
-        WT cen[KC][B], acc[KC][B], sumW[B];
-        for (int k = 0; k < KC; k++)
-            for (int j = 0; j < B; j++)
-            {
-                cen[k][j] = a.grad[(size_t)k * a.total + base + j0 + j];
-                acc[k][j] = 0;
-            }
-        for (int j = 0; j < B; j++)
-            sumW[j] = 0;
-        for (int t = 0; t < a.taps.count; t++)
-        {
-            const ptrdiff_t off = base + a.taps.delta[t] + j0;
-            const WT c = a.taps.weight[t];
-            const WT* m = MASK ? a.valid + off : nullptr;
-            for (int j = 0; j < B; j++)
-            {
-                WT nb[KC], d2 = 0;
-                for (int k = 0; k < KC; k++)
-                {
-                    nb[k] = a.grad[(size_t)k * a.total + off + j];
-                    const WT e = nb[k] - cen[k][j];
-                    d2 += e * e;
-                }
-                WT w = c * expNeg(d2 * a.negInvTwoSigma2);
-                if (MASK)
-                    w *= m[j];
-                sumW[j] += w;
-                for (int k = 0; k < KC; k++)
-                    acc[k][j] += w * nb[k];
-            }
-        }
-        storeBlock<WT, KC, B>(a.scratch, n, j0, sumW, acc);
-    }
-}
+// ---- Eqs. 4-5 on a 2-D signal, over pairs -------------------------------------------------------
+// The weight of Eqs. 4-5 is symmetric, w(x, x + zeta) = w(x + zeta, x). Over the half window (zeta
+// below, or to the right on the same line) each pair's weight is computed once and serves both
+// samples: x adds it in registers, x + zeta in the partner sums of its line, which the caller
+// keeps until the line is complete (GradientPairArgs). A line's result is its own sums plus its
+// partner sums. OWN = false: a line above the caller's band, which only gives to the lines below.
 
-template<typename WT, int KC, bool MASK>
-void smoothGradientRowT(const GradientRowArgs<WT>& a)
+template<class O, int KC, bool OWN, bool MASK>
+struct GradientPairStage
 {
-    const int K = KC > 0 ? KC : a.K;
-    const int n = a.x1 - a.x0;
-    for (int j = 0; j < n * (K + 1); j++)
-        a.scratch[j] = 0;
-    int b0, b1;
-    if (KC > 0 && blockedSpan(a.taps, a.x0, a.x1, a.width, kBlockBytes / (int)sizeof(WT), b0, b1))
+    typedef typename O::T T;
+    typedef typename O::V V;
+    enum { K = KC };
+
+    const T* grad;
+    T* out;
+    const T* valid;
+    const size_t total;
+    const T* logWeight;
+    const int* dx;
+    const int* dy;
+    T* const* partner;
+    const size_t stride;
+    const int count;
+    const V scale;
+    V cen[K], acc[K], sum, vcen;
+    int xs;
+
+    explicit GradientPairStage(const GradientPairArgs<T>& a)
+        : grad(a.grad), out(a.out), valid(a.valid), total(a.total), logWeight(a.taps.logWeight),
+          dx(a.taps.dx), dy(a.dy), partner(a.partner), stride((size_t)a.partnerStride),
+          count(a.taps.count), scale(O::all(a.rangeScale)) {}
+
+    template<class L>
+    CV_ALWAYS_INLINE void begin(ptrdiff_t base, int x, int, const L& ld)
     {
-        smoothGradientSpan<WT, KC, MASK>(a, 0, b0);
-        smoothGradientBlocks<WT, (KC > 0 ? KC : 1), MASK>(a, b0, b1);
-        smoothGradientSpan<WT, KC, MASK>(a, b1, n);
+        xs = x;
+        // The centre tap: weight valid(x).
+        vcen = MASK ? ld(valid + base) : O::all(1);
+        for (int k = 0; k < K; k++)
+        {
+            cen[k] = ld(grad + (size_t)k * total + base);
+            acc[k] = MASK ? cen[k] * vcen : cen[k];
+        }
+        sum = vcen;
+    }
+    inline int tapEnd() const { return count; }
+    inline int selectFrom() const { return count; }
+
+    template<bool SELECT, bool KEEP, class L>
+    CV_ALWAYS_INLINE void tap(int t, ptrdiff_t off, const L& ld, const V& keep)
+    {
+        V nb[K];
+        V d2 = O::zero();
+        for (int k = 0; k < K; k++)
+        {
+            nb[k] = ld(grad + (size_t)k * total + off);
+            const V e = nb[k] - cen[k];
+            d2 = O::fma(e, e, d2);
+        }
+        V w = O::exp2(O::fma(d2, scale, O::all(logWeight[t])));
+        if (KEEP)
+            w = w * keep;
+        if (MASK)
+            w = w * vcen;            // a missing x gives nothing to its partner either
+        if (OWN)
+        {
+            sum = sum + w;
+            for (int k = 0; k < K; k++)
+                acc[k] = O::fma(w, nb[k], acc[k]);
+        }
+        // The partner's sums; their rows are padded, so the lanes outside the line (weight 0)
+        // stay inside the rows.
+        T* p = partner[dy[t]] + xs + dx[t];
+        O::store(p, O::load(p) + w);
+        for (int k = 0; k < K; k++)
+        {
+            T* q = p + (k + 1) * stride;
+            O::store(q, O::fma(w, cen[k], O::load(q)));
+        }
+    }
+
+    CV_ALWAYS_INLINE void finish(ptrdiff_t base, int m)
+    {
+        if (!OWN)
+            return;
+        const T* p = partner[0] + xs;
+        const V total_ = sum + O::load(p);
+        for (int k = 0; k < K; k++)
+            storeLanes<O>(out + (size_t)k * total + base, (acc[k] + O::load(p + (k + 1) * stride)) / total_, m);
+    }
+};
+
+template<class O, int KC>
+void smoothGradientPairRowK(const GradientPairArgs<typename O::T>& a)
+{
+    if (a.out)
+    {
+        if (a.valid)
+            runChunk<O, GradientPairStage<O, KC, true, true>, true>(a);
+        else
+            runChunk<O, GradientPairStage<O, KC, true, false>, false>(a);
     }
     else
-        smoothGradientSpan<WT, KC, MASK>(a, 0, n);
-    const WT* sumW = a.scratch;
-    for (int k = 0; k < K; k++)
     {
-        WT* o = a.out + (size_t)k * a.total + a.lineStart + a.x0;
-        const WT* s = a.scratch + (size_t)(k + 1) * n;
-        TRI_IVDEP
-        for (int j = 0; j < n; j++)
-            o[j] = s[j] / sumW[j];
+        if (a.valid)
+            runChunk<O, GradientPairStage<O, KC, false, true>, true>(a);
+        else
+            runChunk<O, GradientPairStage<O, KC, false, false>, false>(a);
+    }
+}
+
+template<class O>
+void smoothGradientPairRowT(const GradientPairArgs<typename O::T>& a)
+{
+    switch (a.K)   // K = 2 C, C = 1 to 4
+    {
+    case 2:  smoothGradientPairRowK<O, 2>(a); break;
+    case 4:  smoothGradientPairRowK<O, 4>(a); break;
+    case 6:  smoothGradientPairRowK<O, 6>(a); break;
+    default: smoothGradientPairRowK<O, 8>(a); break;
     }
 }
 
 // ---- Eqs. 6-9: detail filter against the tilted plane ------------------------------------------
-// CC, DC: compile-time channel count and axis count (0: use a.C, a.D).
+// CC, DC: compile-time channel and axis counts (DC = 0: at run time).
 
-// The samples [s0, s1) of the chunk, tap outer and samples inner, accumulated in a.scratch.
-template<typename WT, int CC, int DC, bool MASK>
-void filterDetailSpan(const DetailRowArgs<WT>& a, int s0, int s1)
+template<class O, int CC, int DC>
+struct DetailStage
 {
-    const int C = CC > 0 ? CC : a.C;
-    const int D = DC > 0 ? DC : a.D;
-    const int n = a.x1 - a.x0;
-    enum { kC = CC > 0 ? CC : 4, kG = (CC > 0 && DC > 0) ? CC * DC : kMaxComponents,
-           kD = DC > 0 ? DC : 32 };
-    WT* sumW = a.scratch;
-    WT* acc[kC];
-    const WT* centre[kC];
-    const WT* grad[kG];
-    for (int c = 0; c < C; c++)
-    {
-        acc[c] = a.scratch + (size_t)(c + 1) * n;
-        centre[c] = a.src + (size_t)c * a.total + a.lineStart + a.x0;
-    }
-    for (int k = 0; k < C * D; k++)
-        grad[k] = a.grad + (size_t)k * a.total + a.lineStart + a.x0;
-    const WT* rad = a.radius + a.lineStart + a.x0;
+    typedef typename O::T T;
+    typedef typename O::V V;
+    enum { C = CC, DMAX = DC > 0 ? DC : 32, GMAX = CC * DMAX };
 
-    for (int t = 0; t < a.taps.count; t++)
+    const int D;
+    const T* src;
+    const T* grad;
+    const T* radius;
+    T* out;
+    const size_t total;
+    const T* logWeight;
+    const T* cheb;
+    const T* zeta;
+    const TapRow<T>& taps;
+    const V scale;
+    V cen[C], g[GMAX], acc[C], rad, sum;
+    int end, sel;
+
+    explicit DetailStage(const DetailRowArgs<T>& a)
+        : D(DC > 0 ? DC : a.D), src(a.src), grad(a.grad), radius(a.radius), out(a.out), total(a.total),
+          logWeight(a.taps.logWeight), cheb(a.taps.cheb), zeta(a.taps.zeta), taps(a.taps),
+          scale(O::all(a.rangeScale)) {}
+
+    template<class L>
+    CV_ALWAYS_INLINE void begin(ptrdiff_t base, int, int m, const L& ld)
     {
-        int lo, hi;
-        if (!tapRange(a.x0, a.x1, a.width, a.taps.dx[t], lo, hi))
-            continue;
-        lo = lo > s0 ? lo : s0;
-        hi = hi < s1 ? hi : s1;
-        const ptrdiff_t off = a.lineStart + a.taps.delta[t] + a.x0;
-        const WT cw = a.taps.weight[t];
-        const WT ch = a.taps.cheb[t];
-        WT z[kD];
-        for (int d = 0; d < D; d++)
-            z[d] = a.taps.zeta[(size_t)t * D + d];
-        const WT* nb[kC];
         for (int c = 0; c < C; c++)
-            nb[c] = a.src + (size_t)c * a.total + off;
-        const WT* m = MASK ? a.valid + off : nullptr;
-        // With CC, DC > 0 the channel and axis loops unroll and the sample loop vectorises.
-        TRI_IVDEP
-        for (int j = lo; j < hi; j++)
         {
-            WT det[kC];
-            WT d2 = 0;
-            for (int c = 0; c < C; c++)
-            {
-                WT p = centre[c][j];
-                for (int d = 0; d < D; d++)
-                    p += grad[c * D + d][j] * z[d];
-                det[c] = nb[c][j] - p;
-                d2 += det[c] * det[c];
-            }
-            WT w = cw * expNeg(d2 * a.negInvTwoSigma2);
-            w = rad[j] >= ch ? w : (WT)0;
-            if (MASK)
-                w *= m[j];
-            sumW[j] += w;
-            for (int c = 0; c < C; c++)
-                acc[c][j] += w * det[c];
+            cen[c] = ld(src + (size_t)c * total + base);
+            acc[c] = O::zero();
         }
-    }
-}
-
-// The samples [b0, b1) (whole blocks, every tap inside), one register block at a time with the
-// taps inside, as smoothGradientBlocks; the same results as filterDetailSpan.
-template<typename WT, int CC, int DC, bool MASK>
-void filterDetailBlocks(const DetailRowArgs<WT>& a, int b0, int b1)
-{
-    enum { B = kBlockBytes / (int)sizeof(WT) };
-    const int n = a.x1 - a.x0;
-    const ptrdiff_t base = a.lineStart + a.x0;
-    for (int j0 = b0; j0 < b1; j0 += B)
-    {
-        WT cen[CC][B], grad[CC * DC][B], rad[B], acc[CC][B], sumW[B];
-        for (int c = 0; c < CC; c++)
-            for (int j = 0; j < B; j++)
-            {
-                cen[c][j] = a.src[(size_t)c * a.total + base + j0 + j];
-                acc[c][j] = 0;
-            }
-        for (int k = 0; k < CC * DC; k++)
-            for (int j = 0; j < B; j++)
-                grad[k][j] = a.grad[(size_t)k * a.total + base + j0 + j];
-        for (int j = 0; j < B; j++)
+        for (int k = 0; k < C * D; k++)
+            g[k] = ld(grad + (size_t)k * total + base);
+        rad = ld(radius + base);
+        sum = O::zero();
+        // The taps are sorted by Chebyshev norm: those beyond the block's largest region weigh 0
+        // in every lane, those within its smallest need no test.
+        int hmin = taps.maxRadius, hmax = -1;
+        for (int i = 0; i < m; i++)
         {
-            rad[j] = a.radius[base + j0 + j];
-            sumW[j] = 0;
+            const int h = (int)radius[base + i];
+            hmin = imin(hmin, h);
+            hmax = imax(hmax, h);
         }
-        for (int t = 0; t < a.taps.count; t++)
+        end = hmax < 0 ? 0 : imin(taps.count, taps.endForRadius[imin(hmax, taps.maxRadius)]);
+        sel = hmin < 0 ? 0 : imin(taps.count, taps.endForRadius[imin(hmin, taps.maxRadius)]);
+    }
+    inline int tapEnd() const { return end; }
+    inline int selectFrom() const { return sel; }
+
+    template<bool SELECT, bool KEEP, class L>
+    CV_ALWAYS_INLINE void tap(int t, ptrdiff_t off, const L& ld, const V& keep)
+    {
+        V z[DMAX];
+        for (int d = 0; d < D; d++)
+            z[d] = O::all(zeta[(size_t)t * D + d]);
+        V det[C];
+        V d2 = O::zero();
+        for (int c = 0; c < C; c++)
         {
-            const ptrdiff_t off = base + a.taps.delta[t] + j0;
-            const WT cw = a.taps.weight[t];
-            const WT ch = a.taps.cheb[t];
-            WT z[DC];
-            for (int d = 0; d < DC; d++)
-                z[d] = a.taps.zeta[(size_t)t * DC + d];
-            const WT* m = MASK ? a.valid + off : nullptr;
-            for (int j = 0; j < B; j++)
-            {
-                WT det[CC];
-                WT d2 = 0;
-                for (int c = 0; c < CC; c++)
-                {
-                    WT p = cen[c][j];
-                    for (int d = 0; d < DC; d++)
-                        p += grad[c * DC + d][j] * z[d];
-                    det[c] = a.src[(size_t)c * a.total + off + j] - p;
-                    d2 += det[c] * det[c];
-                }
-                WT w = cw * expNeg(d2 * a.negInvTwoSigma2);
-                w = rad[j] >= ch ? w : (WT)0;
-                if (MASK)
-                    w *= m[j];
-                sumW[j] += w;
-                for (int c = 0; c < CC; c++)
-                    acc[c][j] += w * det[c];
-            }
+            V p = cen[c];
+            for (int d = 0; d < D; d++)
+                p = O::fma(g[c * D + d], z[d], p);
+            det[c] = ld(src + (size_t)c * total + off) - p;
+            d2 = O::fma(det[c], det[c], d2);
         }
-        storeBlock<WT, CC, B>(a.scratch, n, j0, sumW, acc);
+        V w = O::exp2(O::fma(d2, scale, O::all(logWeight[t])));
+        if (SELECT)
+            w = O::selectGE(rad, O::all(cheb[t]), w);
+        if (KEEP)
+            w = w * keep;
+        sum = sum + w;
+        for (int c = 0; c < C; c++)
+            acc[c] = O::fma(w, det[c], acc[c]);
     }
-}
 
-template<typename WT, int CC, int DC, bool MASK>
-void filterDetailRowT(const DetailRowArgs<WT>& a)
-{
-    const int C = CC > 0 ? CC : a.C;
-    const int n = a.x1 - a.x0;
-    for (int j = 0; j < n * (C + 1); j++)
-        a.scratch[j] = 0;
-    int b0, b1;
-    if (CC > 0 && DC > 0 && blockedSpan(a.taps, a.x0, a.x1, a.width, kBlockBytes / (int)sizeof(WT), b0, b1))
+    CV_ALWAYS_INLINE void finish(ptrdiff_t base, int m)
     {
-        filterDetailSpan<WT, CC, DC, MASK>(a, 0, b0);
-        filterDetailBlocks<WT, (CC > 0 ? CC : 1), (DC > 0 ? DC : 1), MASK>(a, b0, b1);
-        filterDetailSpan<WT, CC, DC, MASK>(a, b1, n);
+        for (int c = 0; c < C; c++)
+            storeLanes<O>(out + (size_t)c * total + base, cen[c] + acc[c] / sum, m);
     }
-    else
-        filterDetailSpan<WT, CC, DC, MASK>(a, 0, n);
-    const WT* sumW = a.scratch;
-    for (int c = 0; c < C; c++)
-    {
-        WT* o = a.out + (size_t)c * a.total + a.lineStart + a.x0;
-        const WT* s = a.scratch + (size_t)(c + 1) * n;
-        const WT* i0 = a.src + (size_t)c * a.total + a.lineStart + a.x0;
-        TRI_IVDEP
-        for (int j = 0; j < n; j++)
-            o[j] = i0[j] + s[j] / sumW[j];
-    }
-}
+};
 
-template<typename WT, int KC>
-void smoothGradientRowK(const GradientRowArgs<WT>& a)
+template<class O, int CC, int DC>
+void filterDetailRowCD(const DetailRowArgs<typename O::T>& a)
 {
     if (a.valid)
-        smoothGradientRowT<WT, KC, true>(a);
+        runChunk<O, DetailStage<O, CC, DC>, true>(a);
     else
-        smoothGradientRowT<WT, KC, false>(a);
+        runChunk<O, DetailStage<O, CC, DC>, false>(a);
 }
 
-template<typename WT>
-void smoothGradientRow(const GradientRowArgs<WT>& a)
-{
-    switch (a.K)
-    {
-    case 1:  smoothGradientRowK<WT, 1>(a); break;
-    case 2:  smoothGradientRowK<WT, 2>(a); break;
-    case 3:  smoothGradientRowK<WT, 3>(a); break;
-    case 4:  smoothGradientRowK<WT, 4>(a); break;
-    case 6:  smoothGradientRowK<WT, 6>(a); break;
-    case 8:  smoothGradientRowK<WT, 8>(a); break;
-    case 9:  smoothGradientRowK<WT, 9>(a); break;
-    case 12: smoothGradientRowK<WT, 12>(a); break;
-    default: smoothGradientRowK<WT, 0>(a); break;
-    }
-}
-
-template<typename WT, int CC, int DC>
-void filterDetailRowCD(const DetailRowArgs<WT>& a)
-{
-    if (a.valid)
-        filterDetailRowT<WT, CC, DC, true>(a);
-    else
-        filterDetailRowT<WT, CC, DC, false>(a);
-}
-
-template<typename WT, int CC>
-void filterDetailRowC(const DetailRowArgs<WT>& a)
+template<class O, int CC>
+void filterDetailRowC(const DetailRowArgs<typename O::T>& a)
 {
     switch (a.D)
     {
-    case 1:  filterDetailRowCD<WT, CC, 1>(a); break;
-    case 2:  filterDetailRowCD<WT, CC, 2>(a); break;
-    case 3:  filterDetailRowCD<WT, CC, 3>(a); break;
-    default: filterDetailRowCD<WT, 0, 0>(a); break;
+    case 1:  filterDetailRowCD<O, CC, 1>(a); break;
+    case 2:  filterDetailRowCD<O, CC, 2>(a); break;
+    case 3:  filterDetailRowCD<O, CC, 3>(a); break;
+    default: filterDetailRowCD<O, CC, 0>(a); break;
     }
 }
 
-template<typename WT>
-void filterDetailRow(const DetailRowArgs<WT>& a)
+template<class O>
+void filterDetailRowT(const DetailRowArgs<typename O::T>& a)
 {
     switch (a.C)
     {
-    case 1:  filterDetailRowC<WT, 1>(a); break;
-    case 2:  filterDetailRowC<WT, 2>(a); break;
-    case 3:  filterDetailRowC<WT, 3>(a); break;
-    case 4:  filterDetailRowC<WT, 4>(a); break;
-    default: filterDetailRowCD<WT, 0, 0>(a); break;
+    case 1:  filterDetailRowC<O, 1>(a); break;
+    case 2:  filterDetailRowC<O, 2>(a); break;
+    case 3:  filterDetailRowC<O, 3>(a); break;
+    default: filterDetailRowC<O, 4>(a); break;   // C is 1 to 4
     }
 }
 
-#define TRI_STR2(x) #x
-#define TRI_STR(x) TRI_STR2(x)
-
 } // namespace
 
-KernelTable<float> table32f()
+void smoothGradientRow(const GradientRowArgs<float>& a) { smoothGradientRowT<Ops32>(a); }
+void smoothGradientRow(const GradientRowArgs<double>& a) { smoothGradientRowT<Ops64>(a); }
+void smoothGradientPairRow(const GradientPairArgs<float>& a) { smoothGradientPairRowT<Ops32>(a); }
+void smoothGradientPairRow(const GradientPairArgs<double>& a) { smoothGradientPairRowT<Ops64>(a); }
+void filterDetailRow(const DetailRowArgs<float>& a) { filterDetailRowT<Ops32>(a); }
+void filterDetailRow(const DetailRowArgs<double>& a) { filterDetailRowT<Ops64>(a); }
+
+const char* pathName()
 {
-    KernelTable<float> t = { &smoothGradientRow<float>, &filterDetailRow<float>, TRI_STR(TRILATERAL_ISA), TRILATERAL_ISA_COMPILED != 0 };
-    return t;
+#ifdef CV_CPU_DISPATCH_MODE
+    return CVAUX_STR(CV_CPU_DISPATCH_MODE);
+#else
+    return "BASELINE";
+#endif
 }
 
-KernelTable<double> table64f()
-{
-    KernelTable<double> t = { &smoothGradientRow<double>, &filterDetailRow<double>, TRI_STR(TRILATERAL_ISA), TRILATERAL_ISA_COMPILED != 0 };
-    return t;
-}
+#endif // CV_CPU_OPTIMIZATION_DECLARATIONS_ONLY
 
-} // namespace TRILATERAL_ISA
+CV_CPU_OPTIMIZATION_NAMESPACE_END
 }}} // namespace cv::trilateral::kernels

@@ -20,67 +20,131 @@ namespace impl {
 
 namespace {
 
-// out = min/max of in at offsets {-d, 0, +d} along axis a, offsets outside the signal ignored.
+// out = min/max of in at offsets {-d, 0, +d} along the outer axis a (a < D - 2), offsets outside
+// the signal ignored (a missing offset stands in for the sample itself).
 template<typename WT>
-void minMaxAlongAxis(const Layout& L, int a, int d, const WT* mnIn, const WT* mxIn, WT* mnOut, WT* mxOut)
+void outerAxisPass(const Layout& L, int a, int d, const WT* mnIn, const WT* mxIn, WT* mnOut, WT* mxOut)
 {
-    const int W = L.width(), D = L.ndims;
-    const ptrdiff_t s = L.step[a];
+    const int W = L.width();
+    const ptrdiff_t o = (ptrdiff_t)d * L.step[a];
     parallel_for_(Range(0, (int)L.lines()), [&](const Range& range) {
         int coords[kMaxDims];
         for (int line = range.start; line < range.end; line++)
         {
+            L.lineCoords(line, coords);
             const size_t st = (size_t)line * W;
+            const ptrdiff_t up = coords[a] - d >= 0 ? -o : 0, down = coords[a] + d < L.size[a] ? o : 0;
             const WT* mi = mnIn + st; const WT* ma = mxIn + st;
             WT* mo = mnOut + st; WT* xo = mxOut + st;
-            for (int x = 0; x < W; x++) { mo[x] = mi[x]; xo[x] = ma[x]; }
-            if (a == D - 1)
+            for (int x = 0; x < W; x++)
             {
-                for (int x = d; x < W; x++) { mo[x] = std::min(mo[x], mi[x - d]); xo[x] = std::max(xo[x], ma[x - d]); }
-                for (int x = 0; x + d < W; x++) { mo[x] = std::min(mo[x], mi[x + d]); xo[x] = std::max(xo[x], ma[x + d]); }
-            }
-            else
-            {
-                L.lineCoords(line, coords);
-                const ptrdiff_t o = (ptrdiff_t)d * s;
-                if (coords[a] - d >= 0)
-                    for (int x = 0; x < W; x++) { mo[x] = std::min(mo[x], mi[x - o]); xo[x] = std::max(xo[x], ma[x - o]); }
-                if (coords[a] + d < L.size[a])
-                    for (int x = 0; x < W; x++) { mo[x] = std::min(mo[x], mi[x + o]); xo[x] = std::max(xo[x], ma[x + o]); }
+                mo[x] = std::min(std::min(mi[x + up], mi[x]), mi[x + down]);
+                xo[x] = std::max(std::max(ma[x + up], ma[x]), ma[x + down]);
             }
         }
     });
 }
 
-// Builds the stack of one component level by level; `visit(level, mn, mx)` sees every level.
-template<typename WT, typename Visit>
-void buildStack(const Layout& L, const WT* field, const WT* valid, int top, int windowRadius, Visit visit)
+// The same along the last two axes at once (the innermost only for 1-D signals), one line at a
+// time: the three lines it reads stay in cache, so each level costs one pass over the arrays.
+// visitLine(line, mn, mx) then sees the line's new values; the result: whether any visit said so.
+template<typename WT, typename VisitLine>
+bool lastAxesPass(const Layout& L, int d, const WT* mnIn, const WT* mxIn, WT* mnOut, WT* mxOut,
+                  const VisitLine& visitLine)
+{
+    const int W = L.width(), D = L.ndims;
+    std::vector<uchar> alive(L.lines(), 0);
+    parallel_for_(Range(0, (int)L.lines()), [&](const Range& range) {
+        int coords[kMaxDims];
+        std::vector<WT> colMin(W), colMax(W);
+        for (int line = range.start; line < range.end; line++)
+        {
+            const size_t st = (size_t)line * W;
+            ptrdiff_t up = 0, down = 0;
+            if (D >= 2)
+            {
+                L.lineCoords(line, coords);
+                const ptrdiff_t o = (ptrdiff_t)d * W;   // step of axis D - 2
+                up = coords[D - 2] - d >= 0 ? -o : 0;
+                down = coords[D - 2] + d < L.size[D - 2] ? o : 0;
+            }
+            const WT* mi = mnIn + st; const WT* ma = mxIn + st;
+            WT* cm = colMin.data(); WT* cx = colMax.data();
+            for (int x = 0; x < W; x++)
+            {
+                cm[x] = std::min(std::min(mi[x + up], mi[x]), mi[x + down]);
+                cx[x] = std::max(std::max(ma[x + up], ma[x]), ma[x + down]);
+            }
+            WT* mo = mnOut + st; WT* xo = mxOut + st;
+            const int e0 = std::min(d, W), e1 = std::max(e0, W - d);
+            for (int x = 0; x < e0; x++)
+            {
+                const int r = x + d < W ? x + d : x;
+                mo[x] = std::min(cm[x], cm[r]);
+                xo[x] = std::max(cx[x], cx[r]);
+            }
+            for (int x = e0; x < e1; x++)
+            {
+                mo[x] = std::min(std::min(cm[x - d], cm[x]), cm[x + d]);
+                xo[x] = std::max(std::max(cx[x - d], cx[x]), cx[x + d]);
+            }
+            for (int x = e1; x < W; x++)
+            {
+                const int l = x - d >= 0 ? x - d : x;
+                mo[x] = std::min(cm[l], cm[x]);
+                xo[x] = std::max(cx[l], cx[x]);
+            }
+            alive[line] = visitLine((size_t)line, mo, xo) ? 1 : 0;
+        }
+    });
+    return std::find(alive.begin(), alive.end(), 1) != alive.end();
+}
+
+// Builds the stack of one component level by level in `buffers` (4 L.total values). At every
+// level, visitLine(level, line, mn, mx) sees each line's values; when it says false for every
+// line, no higher level is built.
+template<typename WT, typename VisitLine>
+void buildStack(const Layout& L, const WT* field, const WT* valid, int top, int windowRadius, WT* buffers,
+                const VisitLine& visitLine)
 {
     const size_t n = L.total;
-    AutoBuffer<WT> buffers(4 * n);
-    WT* mnA = buffers.data();
+    const int W = L.width();
+    WT* mnA = buffers;
     WT* mxA = mnA + n;
     WT* mnB = mxA + n;
     WT* mxB = mnB + n;
     const WT inf = std::numeric_limits<WT>::infinity();
-    for (size_t i = 0; i < n; i++)
-    {
-        const bool ok = !valid || valid[i] != 0;
-        mnA[i] = ok ? field[i] : inf;     // missing samples are neutral for min and max
-        mxA[i] = ok ? field[i] : -inf;
-    }
-    if (!visit(0, mnA, mxA))
+    std::vector<uchar> alive(L.lines(), 0);
+    parallel_for_(Range(0, (int)L.lines()), [&](const Range& range) {
+        for (int line = range.start; line < range.end; line++)
+        {
+            const size_t st = (size_t)line * W;
+            for (size_t i = st; i < st + W; i++)
+            {
+                const bool ok = !valid || valid[i] != 0;
+                mnA[i] = ok ? field[i] : inf;     // missing samples are neutral for min and max
+                mxA[i] = ok ? field[i] : -inf;
+            }
+            alive[line] = visitLine(0, (size_t)line, mnA + st, mxA + st) ? 1 : 0;
+        }
+    });
+    if (std::find(alive.begin(), alive.end(), 1) == alive.end())
         return;
     for (int level = 1; level <= top; level++)
     {
         const int d = stages::stackLevelRadius(level, windowRadius) - stages::stackLevelRadius(level - 1, windowRadius);
-        for (int a = 0; a < L.ndims; a++)
+        for (int a = 0; a + 2 < L.ndims; a++)
         {
-            minMaxAlongAxis(L, a, d, mnA, mxA, mnB, mxB);
+            outerAxisPass(L, a, d, mnA, mxA, mnB, mxB);
             std::swap(mnA, mnB);
             std::swap(mxA, mxB);
         }
-        if (!visit(level, mnA, mxA))
+        const bool any = lastAxesPass(L, d, mnA, mxA, mnB, mxB, [&](size_t line, const WT* mn, const WT* mx) {
+            return visitLine(level, line, mn, mx);
+        });
+        std::swap(mnA, mnB);
+        std::swap(mxA, mxB);
+        if (!any)
             return;
     }
 }
@@ -92,17 +156,19 @@ void minMaxLevelField(const Layout& L, const Field<WT>& field, const Field<WT>& 
                       int windowRadius, Field<WT>& mn, Field<WT>& mx)
 {
     const size_t n = L.total;
+    const int W = L.width();
     mn.create(field.components, n);
     mx.create(field.components, n);
+    AutoBuffer<WT> buffers(4 * n);
     for (int k = 0; k < field.components; k++)
-        buildStack<WT>(L, field.plane(k), valid.empty() ? nullptr : valid.data, level, windowRadius,
-                       [&](int l, const WT* a, const WT* b) {
+        buildStack<WT>(L, field.plane(k), valid.empty() ? nullptr : valid.data, level, windowRadius, buffers.data(),
+                       [&](int l, size_t line, const WT* a, const WT* b) {
                            if (l == level)
                            {
-                               std::copy(a, a + n, mn.plane(k));
-                               std::copy(b, b + n, mx.plane(k));
+                               std::copy(a, a + W, mn.plane(k) + line * W);
+                               std::copy(b, b + W, mx.plane(k) + line * W);
                            }
-                           return true;
+                           return l < level;
                        });
 }
 
@@ -111,42 +177,41 @@ void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>&
                       int windowRadius, int maxLevel, Field<WT>& radius)
 {
     const size_t n = L.total;
+    const int W = L.width();
     const int top = std::min(maxLevel, stages::stackTopLevel(windowRadius));
     const WT* v = valid.empty() ? nullptr : valid.data;
     const WT R = (WT)threshold;
     std::vector<uchar> best(n, (uchar)std::max(top, 0));
+    AutoBuffer<WT> buffers(top > 0 ? 4 * n : 1);
     for (int k = 0; k < gtheta.components && top > 0; k++)
     {
         const WT* G = gtheta.plane(k);
-        buildStack<WT>(L, G, v, top, windowRadius, [&](int level, const WT* mn, const WT* mx) {
+        buildStack<WT>(L, G, v, top, windowRadius, buffers.data(), [&](int level, size_t line, const WT* mn, const WT* mx) {
             if (level == 0)
                 return true;
-            const int stripes = (int)std::min<size_t>(64, (n + 4095) / 4096);
-            std::vector<uchar> alive(stripes, 0);
-            parallel_for_(Range(0, stripes), [&](const Range& range) {
-                for (int s = range.start; s < range.end; s++)
-                {
-                    const size_t i0 = n * s / stripes, i1 = n * (s + 1) / stripes;
-                    uchar any = 0;
-                    for (size_t i = i0; i < i1; i++)
-                    {
-                        if (best[i] < level)
-                            continue;
-                        if (mx[i] > G[i] + R || mn[i] < G[i] - R)   // Eq. 10 with "<=", per component
-                            best[i] = (uchar)(level - 1);
-                        else
-                            any = 1;
-                    }
-                    alive[s] = any;
-                }
-            });
+            uchar* b = best.data() + line * W;
+            const WT* g = G + line * W;
+            bool any = false;
+            for (int x = 0; x < W; x++)
+            {
+                // Eq. 10 with "<=", per component; only samples that passed level - 1 are tested.
+                const bool tested = b[x] >= level;
+                const bool fail = mx[x] > g[x] + R || mn[x] < g[x] - R;
+                b[x] = tested && fail ? (uchar)(level - 1) : b[x];
+                any |= tested && !fail;
+            }
             // When no sample passed this level, none can pass a higher one.
-            return std::find(alive.begin(), alive.end(), 1) != alive.end();
+            return any;
         });
     }
+    WT levelRadius[256];
+    for (int l = 0; l <= std::max(top, 0); l++)
+        levelRadius[l] = (WT)stages::stackLevelRadius(l, windowRadius);
     radius.create(1, n);
-    for (size_t i = 0; i < n; i++)
-        radius.data[i] = (v && v[i] == 0) ? (WT)-1 : (WT)stages::stackLevelRadius(best[i], windowRadius);
+    parallel_for_(Range(0, (int)L.lines()), [&](const Range& range) {
+        for (size_t i = (size_t)range.start * W; i < (size_t)range.end * W; i++)
+            radius.data[i] = (v && v[i] == 0) ? (WT)-1 : levelRadius[best[i]];
+    });
 }
 
 #define TRILATERAL_INSTANTIATE_STACK(WT) \

@@ -5,6 +5,10 @@
 #ifndef OPENCV_TRILATERAL_PRECOMP_HPP
 #define OPENCV_TRILATERAL_PRECOMP_HPP
 
+#ifndef __OPENCV_BUILD
+#include "cpu_dispatch_standalone.hpp"   // first: it sets what OpenCV's headers read
+#endif
+
 #include "opencv2/core.hpp"
 #include "opencv2/core/utility.hpp"
 #include "opencv2/trilateral.hpp"

@@ -51,9 +51,10 @@ Window<WT>::Window(const Layout& L, double sigma, int radius_) : D(L.ndims), rad
     }
     std::stable_sort(taps.begin(), taps.end(), [](const Tap& x, const Tap& y) { return x.cheb < y.cheb; });
 
+    const double log2e = 1.4426950408889634074;
     const double inv2s2 = 1.0 / (2.0 * sigma * sigma);
     const size_t n = taps.size();
-    delta.resize(n); dx.resize(n); weight.resize(n); cheb.resize(n);
+    delta.resize(n); dx.resize(n); logWeight.resize(n); cheb.resize(n);
     zeta.resize(n * D); outer.resize(n * (D - 1));
     for (size_t t = 0; t < n; t++)
     {
@@ -70,9 +71,46 @@ Window<WT>::Window(const Layout& L, double sigma, int radius_) : D(L.ndims), rad
             outer[t * (D - 1) + a] = off[a];
         delta[t] = d;
         dx[t] = off[D - 1];
-        weight[t] = (WT)std::exp(-n2 * inv2s2);
+        logWeight[t] = (WT)(-n2 * inv2s2 * log2e);
         cheb[t] = (WT)taps[t].cheb;
     }
+}
+
+template<typename WT>
+PairWindow<WT>::PairWindow(const Layout& L, double sigma, int radius)
+{
+    CV_Assert(L.ndims == 2 && radius >= 0);
+    const Window<WT> w(L, sigma, radius);
+    std::vector<int> order;
+    for (int t = 0; t < w.count(); t++)
+    {
+        const int y = w.outer[t], x = w.dx[t];
+        if (y > 0 || (y == 0 && x > 0))
+            order.push_back(t);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return w.outer[a] != w.outer[b] ? w.outer[a] > w.outer[b] : w.dx[a] < w.dx[b];
+    });
+    for (int t : order)
+    {
+        delta.push_back(w.delta[t]);
+        dx.push_back(w.dx[t]);
+        dy.push_back(w.outer[t]);
+        logWeight.push_back(w.logWeight[t]);
+        reachY = std::max(reachY, w.outer[t]);
+        reachX = std::max(reachX, std::abs(w.dx[t]));
+    }
+}
+
+template<typename WT>
+kernels::TapRow<WT> PairWindow<WT>::row(int begin, int end) const
+{
+    kernels::TapRow<WT> r = {};
+    r.delta = delta.data() + begin;
+    r.dx = dx.data() + begin;
+    r.logWeight = logWeight.data() + begin;
+    r.count = end - begin;
+    return r;
 }
 
 template<typename WT>
@@ -81,7 +119,7 @@ void LineTaps<WT>::select(const Window<WT>& w, const Layout& L, size_t line)
     const int D = w.D;
     int coords[kMaxDims];
     L.lineCoords(line, coords);
-    delta.clear(); dx.clear(); weight.clear(); cheb.clear(); zeta.clear();
+    delta.clear(); dx.clear(); logWeight.clear(); cheb.clear(); zeta.clear();
     endForRadius.assign(w.radius + 1, 0);
     for (int t = 0; t < w.count(); t++)
     {
@@ -95,7 +133,7 @@ void LineTaps<WT>::select(const Window<WT>& w, const Layout& L, size_t line)
             continue;
         delta.push_back(w.delta[t]);
         dx.push_back(w.dx[t]);
-        weight.push_back(w.weight[t]);
+        logWeight.push_back(w.logWeight[t]);
         cheb.push_back(w.cheb[t]);
         zeta.insert(zeta.end(), w.zeta.begin() + (size_t)t * D, w.zeta.begin() + (size_t)(t + 1) * D);
         endForRadius[(int)w.cheb[t]] = (int)delta.size();
@@ -110,15 +148,19 @@ kernels::TapRow<WT> LineTaps<WT>::row(int count) const
     kernels::TapRow<WT> r;
     r.delta = delta.data();
     r.dx = dx.data();
-    r.weight = weight.data();
+    r.logWeight = logWeight.data();
     r.cheb = cheb.data();
     r.zeta = zeta.data();
+    r.endForRadius = endForRadius.data();
     r.count = count;
+    r.maxRadius = (int)endForRadius.size() - 1;
     return r;
 }
 
 template struct Window<float>;
 template struct Window<double>;
+template struct PairWindow<float>;
+template struct PairWindow<double>;
 template struct LineTaps<float>;
 template struct LineTaps<double>;
 

@@ -18,7 +18,8 @@ namespace impl {
 enum { kChunk = 1024 };
 
 /** The taps of the domain Gaussian: every offset zeta with |zeta| <= radius (Euclidean) that can
-reach inside the signal, weight exp(-|zeta|^2 / (2 sigma^2)), sorted by Chebyshev norm. */
+reach inside the signal, weight c = exp(-|zeta|^2 / (2 sigma^2)) kept as log2(c) (the kernels fold
+it into the exponent of the range weight), sorted by Chebyshev norm. */
 template<typename WT>
 struct Window
 {
@@ -26,7 +27,7 @@ struct Window
     int radius = 0;
     std::vector<ptrdiff_t> delta;
     std::vector<int> dx;
-    std::vector<WT> weight, cheb, zeta;
+    std::vector<WT> logWeight, cheb, zeta;
     std::vector<int> outer;     //!< offsets along axes 0..D-2, D-1 per tap
 
     Window(const Layout& L, double sigma, int radius);
@@ -39,24 +40,39 @@ struct LineTaps
 {
     std::vector<ptrdiff_t> delta;
     std::vector<int> dx;
-    std::vector<WT> weight, cheb, zeta;
-    std::vector<int> endForRadius;  //!< number of taps with Chebyshev norm <= h
+    std::vector<WT> logWeight, cheb, zeta;
+    std::vector<int> endForRadius;  //!< number of taps with Chebyshev norm <= h, h = 0..radius
 
     void select(const Window<WT>& w, const Layout& L, size_t line);
     kernels::TapRow<WT> row(int count) const;
     kernels::TapRow<WT> all() const { return row((int)delta.size()); }
 };
 
-/** Calls body(line, x0, x1, taps, scratch) for every chunk [x0, x1) of every line, in parallel:
-the taps of `window` that stay inside the signal for the line, and scratch space of
-`scratchPerSample` values per sample of a chunk, owned by the calling thread. */
+/** The half of the domain window of a 2-D signal over which the gradient smoothing visits each
+pair of samples once: the offsets (dy, dx) of Window with dy > 0, or dy = 0 and dx > 0, sorted by
+decreasing dy (the taps that reach at least k lines down are a prefix), then increasing dx. */
+template<typename WT>
+struct PairWindow
+{
+    std::vector<ptrdiff_t> delta;
+    std::vector<int> dx, dy;
+    std::vector<WT> logWeight;
+    int reachY = 0, reachX = 0;   //!< largest dy and |dx|
+
+    PairWindow(const Layout& L, double sigma, int radius);
+    int count() const { return (int)delta.size(); }
+    //! Taps [begin, end) as a TapRow (no Chebyshev norms: the gradient smoothing needs none).
+    kernels::TapRow<WT> row(int begin, int end) const;
+};
+
+/** Calls body(line, x0, x1, taps) for every chunk [x0, x1) of every line, in parallel, with the
+taps of `window` that stay inside the signal for the line. */
 template<typename WT, typename Body>
-void forEachChunk(const Layout& L, const Window<WT>& window, int scratchPerSample, const Body& body)
+void forEachChunk(const Layout& L, const Window<WT>& window, const Body& body)
 {
     const int W = L.width();
     const int chunks = (W + kChunk - 1) / kChunk;
     parallel_for_(Range(0, (int)(L.lines() * chunks)), [&](const Range& range) {
-        std::vector<WT> scratch((size_t)scratchPerSample * std::min(W, (int)kChunk));
         LineTaps<WT> taps;
         size_t current = (size_t)-1;
         for (int item = range.start; item < range.end; item++)
@@ -68,7 +84,7 @@ void forEachChunk(const Layout& L, const Window<WT>& window, int scratchPerSampl
                 current = line;
             }
             const int x0 = (item % chunks) * kChunk;
-            body(line, x0, std::min(W, x0 + (int)kChunk), taps, scratch.data());
+            body(line, x0, std::min(W, x0 + (int)kChunk), taps);
         }
     });
 }
