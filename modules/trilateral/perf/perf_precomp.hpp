@@ -11,7 +11,6 @@
 #include "opencv2/imgproc.hpp"
 #include "opencv2/photo.hpp"
 #include "opencv2/trilateral.hpp"
-#include "opencv2/trilateral/stages.hpp"
 
 namespace opencv_test {
 using namespace perf;

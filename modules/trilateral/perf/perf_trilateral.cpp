@@ -93,7 +93,9 @@ PERF_TEST_P(TrilateralVsBilateral, bilateralFilter, TRILATERAL_PERF_PARAMS)
     const Scene scene = makeScene(size, type);
     Mat dst(size, type);
     // The trilateral filter's window: its Gaussians are truncated at windowRadius.
-    const int d = 2 * stages::deriveParams(scene.noisy, sigma, 0.15, TRILATERAL_TUNING_NOISE_AWARE).windowRadius + 1;
+    Ptr<TrilateralFilter> tri = createTrilateralFilter(sigma);
+    tri->filter(scene.noisy, dst);
+    const int d = 2 * tri->getUsedParams().windowRadius + 1;
     // As in the trilateral_filter sample's --bench: 30 for CV_8U, else a tenth of the range (here 1).
     const double sigmaColor = CV_MAT_DEPTH(type) == CV_8U ? 30.0 : 0.1;
 

@@ -103,7 +103,7 @@ void filterDetail(InputArray srcArr, InputArray gthetaArr, InputArray radiusArr,
     impl::checkSameSignal(g, src, "gtheta", "src");
     impl::checkSameSignal(r, src, "radius", "src");
     impl::checkSigmaSpace(sigmaSpace);
-    CV_Check(sigmaRange, sigmaRange >= 0 && cvIsInf(sigmaRange) == 0 && cvIsNaN(sigmaRange) == 0,
+    CV_Check(sigmaRange, impl::isFinite(sigmaRange) && sigmaRange >= 0,
              "sigmaRange must be finite and >= 0");
     CV_CheckGE(windowRadius, 0, "windowRadius must be >= 0");
     if (src.depth() == CV_64F)

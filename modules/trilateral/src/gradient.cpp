@@ -32,22 +32,40 @@ void forwardGradientField(const Layout& L, const Field<WT>& src, const Field<WT>
                 const bool inner = a == D - 1;
                 for (int c = 0; c < C; c++)
                 {
-                    const WT* I = src.plane(c);
-                    WT* g = grad.plane(c * D + L.axisOfComponent(a));
+                    const WT* I = src.plane(c) + start;
+                    WT* g = grad.plane(c * D + L.axisOfComponent(a)) + start;
+                    if (!v)
+                    {
+                        // Forward differences, backward at the last sample of the axis.
+                        if (inner)
+                        {
+                            for (int x = 0; x + 1 < W; x++)
+                                g[x] = I[x + 1] - I[x];
+                            g[W - 1] = W > 1 ? I[W - 1] - I[W - 2] : (WT)0;
+                        }
+                        else
+                        {
+                            const ptrdiff_t o = coords[a] + 1 < size ? s : -s;   // size > 1 on a spatial axis
+                            const WT sign = coords[a] + 1 < size ? (WT)1 : (WT)-1;
+                            for (int x = 0; x < W; x++)
+                                g[x] = sign * (I[x + o] - I[x]);
+                        }
+                        continue;
+                    }
+                    const WT* vl = v + start;
                     for (int x = 0; x < W; x++)
                     {
-                        const size_t i = start + x;
                         const int pos = inner ? x : coords[a];
-                        const bool hasFwd = pos + 1 < size && (!v || v[i + s] != 0);
-                        const bool hasBwd = pos > 0 && (!v || v[i - s] != 0);
+                        const bool hasFwd = pos + 1 < size && vl[x + s] != 0;
+                        const bool hasBwd = pos > 0 && vl[x - s] != 0;
                         WT d = 0;
-                        if (v && v[i] == 0)
+                        if (vl[x] == 0)
                             d = 0;
                         else if (hasFwd)
-                            d = I[i + s] - I[i];
+                            d = I[x + s] - I[x];
                         else if (hasBwd)
-                            d = I[i] - I[i - s];
-                        g[i] = d;
+                            d = I[x] - I[x - s];
+                        g[x] = d;
                     }
                 }
             }
@@ -252,9 +270,7 @@ double estimateNoiseField(const Layout& L, const Field<WT>& src, const Field<WT>
         absVals.insert(absVals.end(), p.begin(), p.end());
     if (absVals.empty())
         return 0.0;
-    const size_t mid = absVals.size() / 2;
-    std::nth_element(absVals.begin(), absVals.begin() + mid, absVals.end());
-    const double med = absVals[mid];
+    const double med = quantile(absVals, 0.5);
     return 1.4826 * med / std::sqrt(std::pow(6.0, (double)axes.size()));
 }
 
@@ -313,7 +329,7 @@ double gradientSpread(InputArray gradArr, int channels, double radius)
     Mat grad = gradArr.getMat();
     CV_Assert(!grad.empty());
     CV_CheckGE(channels, 1, "channels must be >= 1");
-    CV_Check(radius, radius >= 0 && cvIsInf(radius) == 0, "radius must be finite and >= 0");
+    CV_Check(radius, impl::isFinite(radius) && radius >= 0, "radius must be finite and >= 0");
     const int D = impl::Layout::of(grad).ndims;
     CV_CheckEQ(grad.channels(), channels * D, "grad must have channels * (number of spatial axes) channels");
     CV_CheckDepth(grad.depth(), grad.depth() == CV_32F || grad.depth() == CV_64F, "grad must be CV_32F or CV_64F");

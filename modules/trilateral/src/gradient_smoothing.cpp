@@ -150,7 +150,7 @@ void smoothGradient(InputArray gradArr, OutputArray gtheta, int channels, double
     CV_CheckGE(channels, 1, "channels must be >= 1");
     CV_CheckEQ(grad.channels(), channels * L.ndims, "grad must have channels * (number of spatial axes) channels");
     impl::checkSigmaSpace(sigmaSpace);
-    CV_Check(sigmaGradient, sigmaGradient >= 0 && cvIsInf(sigmaGradient) == 0 && cvIsNaN(sigmaGradient) == 0,
+    CV_Check(sigmaGradient, impl::isFinite(sigmaGradient) && sigmaGradient >= 0,
              "sigmaGradient must be finite and >= 0");
     CV_CheckGE(windowRadius, 0, "windowRadius must be >= 0");
     if (grad.depth() == CV_64F)

@@ -50,14 +50,26 @@ void filterDetailRow(const DetailRowArgs<double>& a)
     CV_CPU_DISPATCH(filterDetailRow, (a), CV_CPU_DISPATCH_MODES_ALL);
 }
 
-const char* dispatchedPath()
+namespace {
+const char* pathInUse()
 {
     CV_CPU_DISPATCH(pathName, (), CV_CPU_DISPATCH_MODES_ALL);
 }
+} // namespace
 
-const char* compiledPaths()
+} // namespace kernels
+
+namespace stages {
+
+std::string kernelPathsCompiled()
 {
     return TRILATERAL_STR(CV_CPU_DISPATCH_MODES_ALL);
 }
 
-}}} // namespace cv::trilateral::kernels
+std::string kernelPathInUse()
+{
+    return kernels::pathInUse();
+}
+
+} // namespace stages
+}} // namespace cv::trilateral

@@ -93,11 +93,6 @@ void smoothGradientPairRow(const GradientPairArgs<double>& a);
 void filterDetailRow(const DetailRowArgs<float>& a);
 void filterDetailRow(const DetailRowArgs<double>& a);
 
-//! The instruction set the calls above run on now ("AVX2", "BASELINE", ...).
-const char* dispatchedPath();
-//! The instruction sets compiled in, best first, comma-separated ("AVX512_SKX, AVX2, BASELINE").
-const char* compiledPaths();
-
 }}} // namespace cv::trilateral::kernels
 
 #endif

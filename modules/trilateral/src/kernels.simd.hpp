@@ -562,8 +562,8 @@ struct DetailStage
         end = hmax < 0 ? 0 : imin(taps.count, taps.endForRadius[imin(hmax, taps.maxRadius)]);
         sel = hmin < 0 ? 0 : imin(taps.count, taps.endForRadius[imin(hmin, taps.maxRadius)]);
     }
-    inline int tapEnd() const { return end; }
-    inline int selectFrom() const { return sel; }
+    CV_ALWAYS_INLINE int tapEnd() const { return end; }
+    CV_ALWAYS_INLINE int selectFrom() const { return sel; }
 
     template<bool SELECT, bool KEEP, class L>
     CV_ALWAYS_INLINE void tap(int t, ptrdiff_t off, const L& ld, const V& keep)

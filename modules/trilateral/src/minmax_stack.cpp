@@ -310,7 +310,7 @@ void findRegions(InputArray gthetaArr, double threshold, int windowRadius, int m
 {
     Mat g = gthetaArr.getMat();
     checkField(g, "gtheta");
-    CV_Check(threshold, threshold >= 0 && cvIsInf(threshold) == 0 && cvIsNaN(threshold) == 0, "threshold must be finite and >= 0");
+    CV_Check(threshold, impl::isFinite(threshold) && threshold >= 0, "threshold must be finite and >= 0");
     CV_CheckGE(windowRadius, 0, "windowRadius must be >= 0");
     CV_CheckGE(maxLevel, 0, "maxLevel must be >= 0");
     if (g.depth() == CV_64F)

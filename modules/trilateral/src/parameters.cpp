@@ -19,30 +19,20 @@ TrilateralParams::TrilateralParams()
 
 namespace impl {
 
-namespace {
-bool finite(double v) { return cvIsNaN(v) == 0 && cvIsInf(v) == 0; }
-}
-
 void checkSigmaSpace(double sigmaSpace)
 {
-    CV_Check(sigmaSpace, finite(sigmaSpace) && sigmaSpace > 0, "sigmaSpace must be finite and > 0");
+    CV_Check(sigmaSpace, isFinite(sigmaSpace) && sigmaSpace > 0, "sigmaSpace must be finite and > 0");
 }
 
 void checkBeta(double beta)
 {
-    CV_Check(beta, finite(beta) && beta > 0 && beta <= 1, "beta must be in (0, 1]");
+    CV_Check(beta, isFinite(beta) && beta > 0 && beta <= 1, "beta must be in (0, 1]");
 }
 
 void checkTuning(int tuning)
 {
     CV_Check(tuning, tuning == TRILATERAL_TUNING_PAPER || tuning == TRILATERAL_TUNING_NOISE_AWARE,
              "tuning must be TRILATERAL_TUNING_PAPER or TRILATERAL_TUNING_NOISE_AWARE");
-}
-
-double negInvTwoSigma2(double sigma, int channels)
-{
-    const double v = 2.0 * sigma * sigma * channels;
-    return v > 1e-30 ? -1.0 / v : -1e30;   // sigma 0: only exactly equal values keep a weight
 }
 
 TrilateralParams deriveParamsFromStats(int dims, double sigmaSpace, double beta, int tuning,
@@ -72,9 +62,9 @@ TrilateralParams deriveParamsFromStats(int dims, double sigmaSpace, double beta,
     const double floorRegion = nu;
     const double floorRange = 4.0 * p.noiseSigma;
 
-    p.sigmaGradient = overrides.sigmaGradient > 0 ? overrides.sigmaGradient : std::max(base, floorGradient);
-    p.regionThreshold = overrides.regionThreshold > 0 ? overrides.regionThreshold : std::max(base, floorRegion);
-    p.sigmaRange = overrides.sigmaRange > 0 ? overrides.sigmaRange : std::max(base, floorRange);
+    p.sigmaGradient = overrideOrAtLeast(overrides.sigmaGradient, base, floorGradient);
+    p.regionThreshold = overrideOrAtLeast(overrides.regionThreshold, base, floorRegion);
+    p.sigmaRange = overrideOrAtLeast(overrides.sigmaRange, base, floorRange);
     const int top = stages::stackTopLevel(windowRadius);
     p.maxRegionLevel = overrides.maxRegionLevel >= 0 ? std::min(overrides.maxRegionLevel, top) : top;
     return p;

@@ -12,7 +12,8 @@
 #include "opencv2/core.hpp"
 #include "opencv2/core/utility.hpp"
 #include "opencv2/trilateral.hpp"
-#include "opencv2/trilateral/stages.hpp"
+#include "common.hpp"
+#include "stages.hpp"
 
 #include <algorithm>
 #include <cmath>

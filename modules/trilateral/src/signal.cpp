@@ -45,8 +45,18 @@ int Layout::maxReach() const
 namespace {
 
 template<typename T> inline bool isFiniteValue(T) { return true; }
-template<> inline bool isFiniteValue<float>(float v) { return cvIsNaN(v) == 0 && cvIsInf(v) == 0; }
-template<> inline bool isFiniteValue<double>(double v) { return cvIsNaN(v) == 0 && cvIsInf(v) == 0; }
+template<> inline bool isFiniteValue<float>(float v) { return isFinite(v); }
+template<> inline bool isFiniteValue<double>(double v) { return isFinite(v); }
+
+//! Calls body(i0, i1) over [0, n) in parallel, in fixed pieces.
+template<typename Body>
+void forEachPiece(size_t n, const Body& body)
+{
+    const size_t piece = 1 << 16;
+    parallel_for_(Range(0, (int)((n + piece - 1) / piece)), [&](const Range& r) {
+        body((size_t)r.start * piece, std::min(n, (size_t)r.end * piece));
+    });
+}
 
 template<typename ST, typename WT>
 void toPlanarT(const Mat& src, Field<WT>& field, Field<WT>& valid)
@@ -56,29 +66,33 @@ void toPlanarT(const Mat& src, Field<WT>& field, Field<WT>& valid)
     const ST* s = src.ptr<ST>();
     field.create(C, n);
     valid.release();
-    bool anyInvalid = false;
-    for (size_t i = 0; i < n; i++)
-    {
-        bool ok = true;
-        for (int c = 0; c < C; c++)
-        {
-            const ST v = s[i * C + c];
-            ok = ok && isFiniteValue(v);
-            field.data[(size_t)c * n + i] = (WT)v;
-        }
-        if (!ok)
-        {
-            if (!anyInvalid)
-            {
-                valid.create(1, n);
-                std::fill(valid.data, valid.data + n, (WT)1);
-                anyInvalid = true;
-            }
-            valid.data[i] = 0;
+    std::vector<uchar> bad((n + (1 << 16) - 1) >> 16, 0);
+    forEachPiece(n, [&](size_t i0, size_t i1) {
+        bool any = false;
+        for (size_t i = i0; i < i1; i++)
             for (int c = 0; c < C; c++)
-                field.data[(size_t)c * n + i] = 0;
+            {
+                const ST v = s[i * C + c];
+                any = any || !isFiniteValue(v);
+                field.data[(size_t)c * n + i] = (WT)v;
+            }
+        bad[i0 >> 16] = any ? 1 : 0;
+    });
+    if (std::find(bad.begin(), bad.end(), 1) == bad.end())
+        return;
+    valid.create(1, n);
+    forEachPiece(n, [&](size_t i0, size_t i1) {
+        for (size_t i = i0; i < i1; i++)
+        {
+            bool ok = true;
+            for (int c = 0; c < C; c++)
+                ok = ok && isFiniteValue(s[i * C + c]);
+            valid.data[i] = ok ? (WT)1 : (WT)0;
+            if (!ok)
+                for (int c = 0; c < C; c++)
+                    field.data[(size_t)c * n + i] = 0;
         }
-    }
+    });
 }
 
 template<typename WT, typename DT>
@@ -88,17 +102,19 @@ void fromPlanarT(const Field<WT>& field, const Field<WT>& valid, const Mat& orig
     const size_t n = field.total;
     DT* d = dst.ptr<DT>();
     const DT* o = original.ptr<DT>();
-    for (size_t i = 0; i < n; i++)
-    {
-        if (!valid.empty() && valid.data[i] == 0)
+    forEachPiece(n, [&](size_t i0, size_t i1) {
+        for (size_t i = i0; i < i1; i++)
         {
+            if (!valid.empty() && valid.data[i] == 0)
+            {
+                for (int c = 0; c < C; c++)
+                    d[i * C + c] = o[i * C + c];
+                continue;
+            }
             for (int c = 0; c < C; c++)
-                d[i * C + c] = o[i * C + c];
-            continue;
+                d[i * C + c] = saturate_cast<DT>(field.data[(size_t)c * n + i]);
         }
-        for (int c = 0; c < C; c++)
-            d[i * C + c] = saturate_cast<DT>(field.data[(size_t)c * n + i]);
-    }
+    });
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #ifndef OPENCV_TRILATERAL_STAGES_IMPL_HPP
 #define OPENCV_TRILATERAL_STAGES_IMPL_HPP
 
+#include "common.hpp"
 #include "signal.hpp"
 
 // The stages on planar fields. `valid` is an empty field when every sample is finite.
@@ -48,8 +49,6 @@ TrilateralParams deriveParamsFromStats(int dims, double sigmaSpace, double beta,
 void checkSigmaSpace(double sigmaSpace);
 void checkBeta(double beta);
 void checkTuning(int tuning);
-//! -1/(2 sigma^2 C), clamped so that a zero sigma gives a large finite factor.
-double negInvTwoSigma2(double sigma, int channels);
 
 }}} // namespace cv::trilateral::impl
 

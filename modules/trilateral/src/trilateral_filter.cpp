@@ -23,7 +23,7 @@ struct Maps
 
 void checkOverrides(const TrilateralParams& o)
 {
-    auto ok = [](double v) { return cvIsNaN(v) == 0 && cvIsInf(v) == 0 && v >= 0; };
+    auto ok = [](double v) { return isFinite(v) && v >= 0; };
     CV_Check(o.sigmaGradient, ok(o.sigmaGradient), "sigmaGradient override must be finite and >= 0 (0: derive)");
     CV_Check(o.regionThreshold, ok(o.regionThreshold), "regionThreshold override must be finite and >= 0 (0: derive)");
     CV_Check(o.sigmaRange, ok(o.sigmaRange), "sigmaRange override must be finite and >= 0 (0: derive)");
@@ -234,7 +234,7 @@ public:
 private:
     static void checkOverride(double v, const char* name)
     {
-        if (!(cvIsNaN(v) == 0 && cvIsInf(v) == 0 && v >= 0))
+        if (!(impl::isFinite(v) && v >= 0))
             CV_Error_(Error::StsOutOfRange, ("%s must be finite and >= 0 (0: derive), got %g", name, v));
     }
     static void copyOrRelease(const Mat& m, OutputArray out)

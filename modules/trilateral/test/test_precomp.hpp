@@ -13,7 +13,7 @@
 #include "opencv2/imgcodecs.hpp"
 #include "opencv2/core/utils/filesystem.hpp"
 #include "opencv2/trilateral.hpp"
-#include "opencv2/trilateral/stages.hpp"
+#include "../src/stages.hpp"   // the stages as units: internal, exported for the tests
 
 #include <cstdlib>
 #include <sstream>

@@ -15,7 +15,6 @@ spatial sigma; the others are derived from the signal. Namespace: `cv::trilatera
 
 @{
     @defgroup trilateral_filter Trilateral filter of 1-D, 2-D and N-D signals
-    @defgroup trilateral_stages Stages of the filter, as separate units
     @defgroup trilateral_tonemap Tone mapping of high dynamic range images (base/detail contrast reduction)
     @defgroup trilateral_mesh Trilateral denoising of triangle meshes
 @}

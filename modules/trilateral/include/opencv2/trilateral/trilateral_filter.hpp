@@ -33,11 +33,11 @@ enum TrilateralTuning
 
 /** @brief The full parameter set of the trilateral filter, as derived for one signal.
 
-After a call, TrilateralFilter::getUsedParams returns the values that were actually used; the
-same structure is what cv::trilateral::stages::deriveParams computes.
+After a call, TrilateralFilter::getUsedParams returns the values that were actually used.
 
 Noise floors of TRILATERAL_TUNING_NOISE_AWARE, with \f$D\f$ the number of spatial axes,
-\f$\hat\sigma_n\f$ the estimated noise (noiseSigma, see stages::estimateNoise) and
+\f$\hat\sigma_n\f$ the estimated noise (noiseSigma: the median absolute product of [1 -2 1] second
+differences over the axes, times \f$1.4826/\sqrt{6^D}\f$) and
 \f$\nu = 2\sqrt{D}\,\hat\sigma_n\f$ the typical norm of the difference of two noisy forward-difference
 gradients:
 - \f$\sigma_{s\theta} \ge 3\nu\f$: the gradient smoothing averages noise instead of rejecting it;
