@@ -20,7 +20,13 @@
 
 #include "sample_utils.hpp"
 
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#define TRILATERAL_HAVE_GETRUSAGE 1
+#endif
+
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -51,6 +57,7 @@ const char* keys =
     "{bench      |        | print the stage times of the trilateral tone mapper beside the methods in --baselines}"
     "{baselines  | bilateral,reinhard,drago,mantiuk | methods timed by --bench beside the trilateral one}"
     "{repeat     | 5      | timing runs for --bench (the median is printed)}"
+    "{size       |        | WxH: --bench resizes the image to this size first (for example 4096x4096)}"
     "{help h     |        | show this help}";
 
 struct Settings
@@ -58,16 +65,7 @@ struct Settings
     float gamma, contrast, saturation, sigma, beta, range;
 };
 
-std::vector<std::string> split(const std::string& s, char sep)
-{
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    std::string item;
-    while (std::getline(ss, item, sep))
-        if (!item.empty())
-            out.push_back(item);
-    return out;
-}
+using sample::split;
 
 double parseSeconds(const std::string& s)
 {
@@ -233,6 +231,22 @@ void writeComparison(const std::string& path, const cv::Mat& hdr, const Settings
         throw std::runtime_error("cannot write " + path);
 }
 
+//! Peak resident memory of the process in KiB (0 where the platform does not report it).
+long peakRssKiB()
+{
+#ifdef TRILATERAL_HAVE_GETRUSAGE
+    rusage r;
+    getrusage(RUSAGE_SELF, &r);
+#ifdef __APPLE__
+    return r.ru_maxrss / 1024;   // bytes on macOS
+#else
+    return r.ru_maxrss;
+#endif
+#else
+    return 0;
+#endif
+}
+
 double medianMs(std::vector<double> t)
 {
     std::sort(t.begin(), t.end());
@@ -248,10 +262,17 @@ void bench(const cv::Mat& hdr, const Settings& s, int repeat, const std::vector<
     std::vector<std::vector<double>> stages;
     std::vector<cv::String> names;
     std::vector<double> total;
+    // The first call's growth of the peak resident memory is the extra memory process() needs
+    // (the output is allocated before, as a caller that reuses it would).
+    out.create(hdr.size(), CV_32FC3);
+    const long rss0 = peakRssKiB();
+    long extraKiB = -1;
     for (int i = 0; i < repeat; i++)
     {
         const int64 t0 = cv::getTickCount();
         tri->process(hdr, out);
+        if (i == 0)
+            extraKiB = peakRssKiB() - rss0;
         total.push_back((cv::getTickCount() - t0) * 1000.0 / cv::getTickFrequency());
         std::vector<double> ms;
         tri->getStageTimes(names, ms);
@@ -265,6 +286,9 @@ void bench(const cv::Mat& hdr, const Settings& s, int repeat, const std::vector<
     for (size_t k = 0; k < names.size(); k++)
         std::cout << "  " << names[k] << ": " << medianMs(stages[k]) << " ms\n";
     std::cout << "  trilateral total: " << tri_ms << " ms (" << tri_ms / 1000.0 / mp << " s/MP)\n";
+    if (rss0 > 0)
+        std::cout << "  peak extra memory of the first process(): " << extraKiB / 1024.0 << " MiB ("
+                  << extraKiB * 1024.0 / hdr.total() << " bytes/pixel)\n";
     const cv::Mat clean = cleanBgr(hdr);
     for (const std::string& m : baselines)
     {
@@ -285,56 +309,86 @@ void bench(const cv::Mat& hdr, const Settings& s, int repeat, const std::vector<
     }
 }
 
+const std::vector<std::string> kMethods = { "trilateral", "bilateral", "drago", "reinhard", "mantiuk", "linear" };
+
+//! A comma-separated list of methods, each one of kMethods.
+std::vector<std::string> methodList(const sample::ArgParser& parser, const std::string& name)
+{
+    const std::vector<std::string> list = split(parser.get<std::string>(name), ',');
+    for (const std::string& m : list)
+        if (std::find(kMethods.begin(), kMethods.end(), m) == kMethods.end())
+            throw sample::UsageError("--" + name + ": unknown method '" + m +
+                                     "' (trilateral, bilateral, drago, reinhard, mantiuk, linear)");
+    return list;
+}
+
 int run(int argc, char** argv)
 {
-    cv::CommandLineParser parser(argc, argv, keys);
-    parser.about("Tone mapping with the trilateral filter (Choudhury & Tumblin 2003, Sec. 4.1).");
-    if (parser.has("help"))
-    {
-        parser.printMessage();
+    sample::ArgParser parser(argc, argv, keys, "Tone mapping with the trilateral filter (Choudhury & Tumblin 2003, Sec. 4.1).",
+                             "trilateral_tonemap INPUT.hdr|.exr OUTPUT [--gamma=2.2] [--contrast=4] [--saturation=0.7] "
+                             "[--sigma=S] [--compare=FILE] [--bench]  |  trilateral_tonemap --exposures=LIST OUTPUT");
+    if (parser.helpRequested())
         return 0;
-    }
     const std::string exposures = parser.get<std::string>("exposures");
     std::string input = parser.get<std::string>("@input");
     std::string output = parser.get<std::string>("@output");
     if (!exposures.empty() && output.empty())
         std::swap(input, output);   // with --exposures the one positional argument is OUTPUT
-    const std::string method = parser.get<std::string>("method");
+    const std::string method = parser.oneOf("method", kMethods);
     Settings s;
-    s.gamma = parser.get<float>("gamma");
-    s.contrast = parser.get<float>("contrast");
-    s.saturation = parser.get<float>("saturation");
-    s.sigma = parser.get<float>("sigma");
-    s.beta = parser.get<float>("beta");
-    s.range = parser.get<float>("range");
+    s.gamma = parser.get<float>("gamma", sample::Range::greaterThan(0));
+    s.contrast = parser.get<float>("contrast", sample::Range::greaterThan(0));
+    s.saturation = parser.get<float>("saturation", sample::Range::atLeast(0));
+    s.sigma = parser.get<float>("sigma", sample::Range::atLeast(0));
+    s.beta = parser.get<float>("beta", sample::Range::between(0, 1, true, false));
+    s.range = parser.get<float>("range", sample::Range::greaterThan(0));
     const std::string compare = parser.get<std::string>("compare");
-    const std::vector<std::string> panels = split(parser.get<std::string>("panels"), ',');
-    const int width = parser.get<int>("width");
+    const std::vector<std::string> panels = methodList(parser, "panels");
+    const int width = parser.get<int>("width", sample::Range::atLeast(0));
     const std::string cropArg = parser.get<std::string>("crop");
     const bool doBench = parser.has("bench");
-    const int repeat = std::max(1, parser.get<int>("repeat"));
-    const std::vector<std::string> baselines = split(parser.get<std::string>("baselines"), ',');
-    if (!parser.check())
+    const int repeat = parser.get<int>("repeat", sample::Range::atLeast(1));
+    const std::vector<std::string> baselines = methodList(parser, "baselines");
+    const std::string sizeArg = parser.get<std::string>("size");
+    if (!input.empty() && !exposures.empty())
+        throw sample::UsageError("give either INPUT or --exposures=LIST, not both");
+    if (input.empty() && exposures.empty())
+        throw sample::UsageError("no INPUT image (or --exposures=LIST)");
+    if (output.empty() && compare.empty() && !doBench)
+        throw sample::UsageError("no OUTPUT image (only --compare and --bench run without one)");
+    if (!compare.empty() && panels.empty())
+        throw sample::UsageError("--panels lists no method");
+    cv::Size benchSize;
+    if (!sizeArg.empty())
     {
-        parser.printErrors();
-        return 2;
-    }
-    if ((input.empty() == exposures.empty()) || (output.empty() && compare.empty() && !doBench))
-    {
-        parser.printMessage();
-        return 2;
+        char tail = 0;
+        if (std::sscanf(sizeArg.c_str(), "%dx%d%c", &benchSize.width, &benchSize.height, &tail) != 2 ||
+            benchSize.width <= 0 || benchSize.height <= 0)
+            throw sample::UsageError("--size needs WxH with W, H > 0, got '" + sizeArg + "'");
     }
     cv::Rect crop;
     if (!cropArg.empty())
     {
-        const std::vector<std::string> v = split(cropArg, ',');
-        if (v.size() != 4)
+        std::vector<int> v;
+        for (const std::string& item : split(cropArg, ','))
         {
-            std::cerr << "--crop needs X,Y,W,H\n";
-            return 2;
+            char* end = nullptr;
+            const long n = std::strtol(item.c_str(), &end, 10);
+            if (*end != '\0' || n < 0 || n > INT_MAX)
+                throw sample::UsageError("--crop needs X,Y,W,H as four integers >= 0, got '" + cropArg + "'");
+            v.push_back((int)n);
         }
-        crop = cv::Rect(std::stoi(v[0]), std::stoi(v[1]), std::stoi(v[2]), std::stoi(v[3]));
+        if (v.size() != 4 || v[2] == 0 || v[3] == 0)
+            throw sample::UsageError("--crop needs X,Y,W,H as four integers >= 0 with W, H > 0, got '" + cropArg + "'");
+        crop = cv::Rect(v[0], v[1], v[2], v[3]);
     }
+    for (const std::string& path : {output, compare})
+        if (!path.empty())
+        {
+            if (!cv::haveImageWriter(path))
+                throw sample::UsageError("no image format for '" + path + "' (use .png, .jpg, .tif, .exr, .hdr, ...)");
+            sample::checkWritable(path);
+        }
 
     cv::Mat hdr;
     if (!exposures.empty())
@@ -348,9 +402,14 @@ int run(int argc, char** argv)
     }
     if (hdr.depth() != CV_32F)
     {
-        std::cerr << (exposures.empty() ? input : exposures) << " is not a floating-point (HDR) image\n";
+        std::cerr << "error: " << input << " is not a high dynamic range image (it holds " << cv::typeToString(hdr.type())
+                  << "; tone mapping needs floating-point radiance: .hdr, .exr, or a float .tif). To tone map "
+                     "bracketed 8-bit photos, list them with their exposure times and use --exposures=LIST\n";
         return 2;
     }
+    if (crop.area() > 0 && (crop & cv::Rect(0, 0, hdr.cols, hdr.rows)).area() == 0)
+        throw sample::UsageError("--crop=" + cropArg + " lies outside the " + std::to_string(hdr.cols) + "x" +
+                                 std::to_string(hdr.rows) + " image");
 
     if (!output.empty())
     {
@@ -364,7 +423,11 @@ int run(int argc, char** argv)
     if (!compare.empty())
         writeComparison(compare, hdr, s, panels, width, crop);
     if (doBench)
+    {
+        if (benchSize.area() > 0)
+            cv::resize(hdr, hdr, benchSize, 0, 0, cv::INTER_LINEAR);
         bench(hdr, s, repeat, baselines);
+    }
     return 0;
 }
 

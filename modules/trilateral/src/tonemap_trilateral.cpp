@@ -8,6 +8,7 @@
 #include "precomp.hpp"
 #include "opencv2/trilateral/tonemap.hpp"
 #include "tonemap_base.hpp"
+#include "algorithm_io.hpp"
 
 #include "opencv2/core/hal/hal.hpp"
 
@@ -107,6 +108,7 @@ public:
                  "src must have 1 (luminance), 3 (BGR) or 4 (BGRA) channels");
         stageNames_.clear();
         stageMs_.clear();
+        usedReduction_ = 0;
         usedSigma_ = sigmaSpace_ > 0 ? sigmaSpace_ : std::max(1.f, 0.02f * (float)std::max(src.cols, src.rows));
 
         int64 t0 = getTickCount();
@@ -152,8 +154,9 @@ public:
         else
         {
             double reducedMs = 0, upsampleMs = 0;
-            const bool reduced = impl::trilateralBase(logLum, base_, usedSigma_, beta_, sigmaRange_, reducedMs,
-                                                      upsampleMs) > 1;
+            usedReduction_ = impl::trilateralBase(logLum, base_, usedSigma_, beta_, sigmaRange_, reduction_, reducedMs,
+                                                  upsampleMs);
+            const bool reduced = usedReduction_ > 1;
             stageNames_.push_back(reduced ? "base: trilateral filter (reduced resolution)"
                                           : "base: trilateral filter (full resolution)");
             stageMs_.push_back(reducedMs);
@@ -210,6 +213,13 @@ public:
         CV_Check(v, finite(v) && v > 0, "sigmaRange must be finite and > 0 (log10 units)");
         sigmaRange_ = v;
     }
+    int getReductionFactor() const CV_OVERRIDE { return reduction_; }
+    void setReductionFactor(int v) CV_OVERRIDE
+    {
+        CV_CheckGE(v, 0, "reductionFactor must be >= 0 (0: automatic, 1: full resolution)");
+        reduction_ = v;
+    }
+    int getUsedReductionFactor() const CV_OVERRIDE { return usedReduction_; }
     int getBaseFilter() const CV_OVERRIDE { return baseFilter_; }
     void setBaseFilter(int v) CV_OVERRIDE
     {
@@ -242,32 +252,25 @@ public:
            << "sigmaSpace" << sigmaSpace_
            << "beta" << beta_
            << "sigmaRange" << sigmaRange_
+           << "reductionFactor" << reduction_
            << "baseFilter" << baseFilter_;
     }
 
     void read(const FileNode& fn) CV_OVERRIDE
     {
-        const FileNode name = fn["name"];
-        CV_Assert(name.isString() && (String)name == getDefaultName());
-        // Through the setters, so that a bad file is reported like a bad argument; an absent
-        // entry keeps the current value.
-        if (!fn["gamma"].empty())
-            setGamma((float)fn["gamma"]);
-        if (!fn["contrast"].empty())
-            setContrast((float)fn["contrast"]);
-        if (!fn["saturation"].empty())
-            setSaturation((float)fn["saturation"]);
-        if (!fn["sigmaSpace"].empty())
-            setSigmaSpace((float)fn["sigmaSpace"]);
-        if (!fn["beta"].empty())
-            setBeta((float)fn["beta"]);
-        if (!fn["sigmaRange"].empty())
-            setSigmaRange((float)fn["sigmaRange"]);
-        if (!fn["baseFilter"].empty())
-            setBaseFilter((int)fn["baseFilter"]);
+        impl::checkAlgorithmName(fn, getDefaultName());
+        impl::readParam(fn, "gamma", this, &TonemapTrilateral::setGamma);
+        impl::readParam(fn, "contrast", this, &TonemapTrilateral::setContrast);
+        impl::readParam(fn, "saturation", this, &TonemapTrilateral::setSaturation);
+        impl::readParam(fn, "sigmaSpace", this, &TonemapTrilateral::setSigmaSpace);
+        impl::readParam(fn, "beta", this, &TonemapTrilateral::setBeta);
+        impl::readParam(fn, "sigmaRange", this, &TonemapTrilateral::setSigmaRange);
+        impl::readParam(fn, "reductionFactor", this, &TonemapTrilateral::setReductionFactor);
+        impl::readParam(fn, "baseFilter", this, &TonemapTrilateral::setBaseFilter);
     }
 
-    String getDefaultName() const CV_OVERRIDE { return "trilateral.TonemapTrilateral"; }
+    // A valid FileStorage key, so that Algorithm::save() works (it writes the object under this name).
+    String getDefaultName() const CV_OVERRIDE { return "opencv_trilateral_TonemapTrilateral"; }
 
 private:
     void addStage(const char* name, int64 t0)
@@ -372,6 +375,7 @@ private:
 
     float gamma_ = 2.2f, contrast_ = 4.f, saturation_ = 0.7f, sigmaSpace_ = 0.f, beta_ = 0.15f, sigmaRange_ = 0.4f;
     int baseFilter_ = TONEMAP_BASE_TRILATERAL;
+    int reduction_ = 0, usedReduction_ = 0;
     Mat base_;
     float usedSigma_ = 0.f;
     std::vector<String> stageNames_;
@@ -379,6 +383,8 @@ private:
 };
 
 } // namespace
+
+Ptr<TonemapTrilateral> TonemapTrilateral::create() { return createTonemapTrilateral(); }
 
 Ptr<TonemapTrilateral> createTonemapTrilateral(float gamma, float contrast, float saturation, float sigmaSpace,
                                                float beta)
