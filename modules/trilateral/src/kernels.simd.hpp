@@ -232,7 +232,6 @@ template<class O, class S, bool MASK, bool SELECT, bool EDGE>
 CV_ALWAYS_INLINE void tapRange(S& s, const TapRow<typename O::T>& taps, const typename O::T* valid, ptrdiff_t base,
                      int xs, int width, int m, int t0, int t1)
 {
-    typedef typename O::V V;
     const ptrdiff_t* delta = taps.delta;
     const int* dxs = taps.dx;
     for (int t = t0; t < t1; t++)
@@ -256,7 +255,7 @@ CV_ALWAYS_INLINE void tapRange(S& s, const TapRow<typename O::T>& taps, const ty
         if (MASK)
             s.template tap<SELECT, true>(t, off, ld, ld(valid + off));
         else
-            s.template tap<SELECT, false>(t, off, ld, V());
+            s.template tap<SELECT, false>(t, off, ld, O::zero());   // keep unused
     }
 }
 

@@ -25,11 +25,9 @@ namespace mesh {
 
 namespace {
 
-bool finite(double v) { return cvIsNaN(v) == 0 && cvIsInf(v) == 0; }
-
 void checkNonNegative(double v, const char* name, bool zeroDerives = true)
 {
-    if (!(finite(v) && v >= 0))
+    if (!(impl::isFinite(v) && v >= 0))
         CV_Error_(Error::StsOutOfRange, ("%s must be finite and >= 0%s, got %g", name, zeroDerives ? " (0: derive)" : "", v));
 }
 
@@ -516,7 +514,7 @@ private:
 
 void checkStageParams(const TrilateralMeshParams& p)
 {
-    CV_Check(p.sigmaSpace, finite(p.sigmaSpace) && p.sigmaSpace > 0, "params.sigmaSpace must be finite and > 0");
+    CV_Check(p.sigmaSpace, impl::isFinite(p.sigmaSpace) && p.sigmaSpace > 0, "params.sigmaSpace must be finite and > 0");
     checkNonNegative(p.windowRadius, "params.windowRadius", false);
     checkNonNegative(p.sigmaNormal, "params.sigmaNormal", false);
     checkNonNegative(p.regionThreshold, "params.regionThreshold", false);
@@ -573,7 +571,7 @@ void meshVertexNormals(InputArray vertices, InputArray faces, OutputArray normal
 void smoothMeshNormals(InputArray vertices, InputArray faces, InputArray normals, OutputArray smoothed,
                        double sigmaSpace, double sigmaNormal, double windowRadius)
 {
-    CV_Check(sigmaSpace, finite(sigmaSpace) && sigmaSpace > 0, "sigmaSpace must be finite and > 0");
+    CV_Check(sigmaSpace, impl::isFinite(sigmaSpace) && sigmaSpace > 0, "sigmaSpace must be finite and > 0");
     checkNonNegative(sigmaNormal, "sigmaNormal", false);
     checkNonNegative(windowRadius, "windowRadius", false);
     Input in;

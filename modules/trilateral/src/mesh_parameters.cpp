@@ -22,13 +22,7 @@ namespace mesh {
 
 namespace {
 
-double median(std::vector<double>& d)
-{
-    if (d.empty())
-        return 0.0;
-    std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
-    return d[d.size() / 2];
-}
+double median(std::vector<double>& d) { return impl::quantile(d, 0.5); }
 
 } // namespace
 

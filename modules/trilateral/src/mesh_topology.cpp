@@ -40,8 +40,6 @@ void buildAdjacency(int n, const Visit& visit, Adjacency& a)
     visit([&](int owner, int item) { a.items[fill[owner]++] = item; });
 }
 
-bool finite(double v) { return cvIsNaN(v) == 0 && cvIsInf(v) == 0; }
-
 } // namespace
 
 Mat pointsAsRows(InputArray pointsArr, const char* name)
@@ -70,7 +68,7 @@ void readPoints(InputArray pointsArr, const char* name, std::vector<Vec3d>& out)
             p = Vec3d(r.ptr<double>(i));
         else
             p = Vec3d(r.ptr<float>(i)[0], r.ptr<float>(i)[1], r.ptr<float>(i)[2]);
-        if (!(finite(p[0]) && finite(p[1]) && finite(p[2])))
+        if (!(impl::isFinite(p[0]) && impl::isFinite(p[1]) && impl::isFinite(p[2])))
             CV_Error_(Error::StsBadArg, ("%s: row %d is not finite; every coordinate must be a finite number", name, i));
     }
 }

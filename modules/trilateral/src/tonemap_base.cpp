@@ -51,9 +51,7 @@ void robustGroupMean(std::vector<float>& group, double range, float& mean, int& 
     count = 0;
     if (group.empty())
         return;
-    const size_t mid = group.size() / 2;
-    std::nth_element(group.begin(), group.begin() + (ptrdiff_t)mid, group.end());
-    const float median = group[mid];
+    const float median = quantile(group, 0.5);
     double sum = 0;
     for (float v : group)
         if (std::abs(v - median) <= range)
@@ -75,8 +73,7 @@ double medianGradient(const Layout& L, const Field<float>& grad)
             s += grad.plane(k)[i] * grad.plane(k)[i];
         g[i] = std::sqrt(s);
     }
-    std::nth_element(g.begin(), g.begin() + (ptrdiff_t)(g.size() / 2), g.end());
-    return g[g.size() / 2];
+    return quantile(g, 0.5);
 }
 
 } // namespace
@@ -108,9 +105,7 @@ void reduceRobust(const Mat& src, int factor, double range, ReducedLuminance& ds
                     const float* p = src.ptr<float>(y);
                     cell.insert(cell.end(), p + x0, p + x1);
                 }
-                const size_t mid = cell.size() / 2;
-                std::nth_element(cell.begin(), cell.begin() + (ptrdiff_t)mid, cell.end());
-                const float median = cell[mid];
+                const float median = quantile(cell, 0.5);
 
                 // The cell's own pixels: the two minorities, and the least-squares slope of the
                 // inliers (within range of the median).
