@@ -46,11 +46,12 @@ inline int imax(int a, int b) { return a > b ? a : b; }
 // sum instead of a product of two. 2^y = 2^n 2^f with n = round(y) put into the exponent bits and
 // f in [-1/2, 1/2]; y is clamped so that the result stays a normal number (2^-125 is nothing next
 // to the centre tap's weight 1).
-// float: 2^f by a degree-5 polynomial fitted for relative error (Chebyshev weights 1/2^f on
-// [-1/2, 1/2]), at most 3.1e-7 relative in float arithmetic (against 2e-5 in the reference tests);
+// float: 2^f by a degree-4 polynomial fitted for minimax relative error on [-1/2, 1/2], at most
+// 2.7e-6 relative in float arithmetic (a weighted mean moves by less than 6e-6 of the spread of
+// its inputs; the reference tests allow 2e-5);
 // double: the Taylor series of e^(f ln 2) to degree 12, truncation error below 2e-16.
-const float kExp2F[6] = {1.0000000492e+00f, 6.9314700270e-01f, 2.4022224280e-01f,
-                         5.5507121807e-02f, 9.6701760020e-03f, 1.3260921427e-03f};
+const float kExp2F[5] = {9.9999926143e-01f, 6.9312181452e-01f, 2.4024744850e-01f,
+                         5.5917862104e-02f, 9.5701016527e-03f};
 
 inline double exp2Coeff(int k)
 {
@@ -81,8 +82,8 @@ inline float ScalarOps<float>::exp2(float y)
     y = y < -125.0f ? -125.0f : y;
     const float n = std::nearbyint(y);
     const float f = y - n;
-    float p = kExp2F[5];
-    for (int k = 4; k >= 0; k--)
+    float p = kExp2F[4];
+    for (int k = 3; k >= 0; k--)
         p = p * f + kExp2F[k];
     int32_t pb;
     std::memcpy(&pb, &p, sizeof(pb));
@@ -124,8 +125,7 @@ struct VecOps32
         y = v_max(y, all(-125.0f));
         const v_int32 n = v_round(y);
         const V f = y - v_cvt_f32(n);
-        V p = fma(all(kExp2F[5]), f, all(kExp2F[4]));
-        p = fma(p, f, all(kExp2F[3]));
+        V p = fma(all(kExp2F[4]), f, all(kExp2F[3]));
         p = fma(p, f, all(kExp2F[2]));
         p = fma(p, f, all(kExp2F[1]));
         p = fma(p, f, all(kExp2F[0]));
@@ -335,12 +335,12 @@ struct GradientStage
     template<bool SELECT, bool KEEP, class L>
     CV_ALWAYS_INLINE void tap(int t, ptrdiff_t off, const L& ld, const V& keep)
     {
-        V nb[KMAX];
+        // The neighbours are read twice (from L1) rather than kept through the exponential:
+        // K of them live at once would push the sums out of the registers.
         V d2 = O::zero();
         for (int k = 0; k < K; k++)
         {
-            nb[k] = ld(grad + (size_t)k * total + off);
-            const V e = nb[k] - cen[k];
+            const V e = ld(grad + (size_t)k * total + off) - cen[k];
             d2 = O::fma(e, e, d2);
         }
         V w = O::exp2(O::fma(d2, scale, O::all(logWeight[t])));
@@ -348,7 +348,7 @@ struct GradientStage
             w = w * keep;
         sum = sum + w;
         for (int k = 0; k < K; k++)
-            acc[k] = O::fma(w, nb[k], acc[k]);
+            acc[k] = O::fma(w, ld(grad + (size_t)k * total + off), acc[k]);
     }
 
     CV_ALWAYS_INLINE void finish(ptrdiff_t base, int m)
@@ -436,12 +436,10 @@ struct GradientPairStage
     template<bool SELECT, bool KEEP, class L>
     CV_ALWAYS_INLINE void tap(int t, ptrdiff_t off, const L& ld, const V& keep)
     {
-        V nb[K];
         V d2 = O::zero();
         for (int k = 0; k < K; k++)
         {
-            nb[k] = ld(grad + (size_t)k * total + off);
-            const V e = nb[k] - cen[k];
+            const V e = ld(grad + (size_t)k * total + off) - cen[k];   // read again below, see GradientStage
             d2 = O::fma(e, e, d2);
         }
         V w = O::exp2(O::fma(d2, scale, O::all(logWeight[t])));
@@ -453,7 +451,7 @@ struct GradientPairStage
         {
             sum = sum + w;
             for (int k = 0; k < K; k++)
-                acc[k] = O::fma(w, nb[k], acc[k]);
+                acc[k] = O::fma(w, ld(grad + (size_t)k * total + off), acc[k]);
         }
         // The partner's sums; their rows are padded, so the lanes outside the line (weight 0)
         // stay inside the rows.
