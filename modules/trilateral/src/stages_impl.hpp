@@ -5,6 +5,7 @@
 #ifndef OPENCV_TRILATERAL_STAGES_IMPL_HPP
 #define OPENCV_TRILATERAL_STAGES_IMPL_HPP
 
+#include "common.hpp"
 #include "signal.hpp"
 
 // The stages on planar fields. `valid` is an empty field when every sample is finite.
@@ -52,8 +53,6 @@ void checkTuning(int tuning);
 //! The filter's cost ceiling (trilateral_filter.hpp, "Limits"): a cv::Exception naming
 //! sigmaSpace when the window's bounding box of taps at every sample exceeds 2^38 evaluations.
 void checkWork(const Layout& L, int windowRadius, double sigmaSpace);
-//! -1/(2 sigma^2 C), clamped so that a zero sigma gives a large finite factor.
-double negInvTwoSigma2(double sigma, int channels);
 
 }}} // namespace cv::trilateral::impl
 
