@@ -40,7 +40,9 @@ Mat filtered(const Mat& src, double sigma, double beta = 0.15, int tuning = TRIL
 TEST(Trilateral_Limits, huge_sigma_space_is_clipped_to_the_signal)
 {
     // The window radius stops at the diagonal; the Gaussian, flat at this scale, keeps its sigma:
-    // in single precision every weight is 1 from sigma 1e6 on.
+    // from sigma 1e6 on its exponents are below 1e-9, so the result is that of sigma 1e6 to
+    // rounding (the kernels take one exponential of the sum of the domain and range exponents,
+    // and a domain exponent of 1e-9 can still move that sum's last bit).
     const Mat src = testSignal(CV_32F);
     const Mat flat = filtered(src, 1e6);
     for (double sigma : {1e9, 1e300})
@@ -49,7 +51,7 @@ TEST(Trilateral_Limits, huge_sigma_space_is_clipped_to_the_signal)
         Mat dst;
         f->filter(src, dst);
         EXPECT_EQ(f->getUsedParams().windowRadius, (int)std::ceil(std::hypot(31.0, 31.0))) << sigma;
-        EXPECT_TRUE(identical(dst, flat)) << sigma;
+        EXPECT_LE(cv::norm(dst, flat, NORM_INF), 1e-5) << sigma;
     }
     // 1-D and 3-D.
     const Mat row = testSignal(CV_64F).row(5).clone();
@@ -62,7 +64,7 @@ TEST(Trilateral_Limits, huge_sigma_space_is_clipped_to_the_signal)
     randu(vol, 0, 1);
     f->filter(vol, dst);
     EXPECT_EQ(f->getUsedParams().windowRadius, (int)std::ceil(std::sqrt(9.0 + 16.0 + 25.0)));
-    EXPECT_TRUE(identical(dst, filtered(vol, 1e6)));
+    EXPECT_LE(cv::norm(dst, filtered(vol, 1e6), NORM_INF), 1e-5);
 }
 
 TEST(Trilateral_Limits, too_much_work_is_refused)
