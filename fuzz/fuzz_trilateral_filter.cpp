@@ -11,7 +11,7 @@
 #include "fuzz_common.hpp"
 
 #include <opencv2/trilateral.hpp>
-#include <opencv2/trilateral/stages.hpp>
+#include "../modules/trilateral/src/stages.hpp"   // the stages: internal, exported for tests and fuzzers
 
 namespace tri = cv::trilateral;
 
