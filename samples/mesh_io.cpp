@@ -416,65 +416,85 @@ void checkPly(const std::string& path)
         malformed(path, "the file ends before the data its header declares (truncated)");
 }
 
+// OpenMesh's OFF reader (OFFReader.cc) reads the counts and the numbers with operator>> on one
+// stream, never checking it: a number it cannot read fails the stream, and from there every
+// count keeps a stale or unset value, so a face may "list" billions of corners (gigabytes of
+// std::vector) or the loops run on over nothing. This check makes the same reads in the same order
+// (three counts after the first line; per vertex three numbers, three more with N, then the rest
+// of the line; per face a corner count and its indices, then the rest of the line with C) and
+// stops at the first one that fails, so what OpenMesh reads after it is only what was checked.
 void checkOff(const std::string& path)
 {
     const uint64_t size = fileSize(path);
     std::ifstream in(path, std::ios::binary);
-    std::string magic;
-    if (!(in >> magic))
+    std::string header;
+    if (!std::getline(in, header))
         malformed(path, "empty file");
-    const size_t off = magic.size() >= 3 ? magic.size() - 3 : 0;
-    const std::string prefix = magic.substr(0, off);
-    if (magic.compare(off, 3, "OFF") != 0 || prefix.find_first_not_of("STCN4n") != std::string::npos)
+    // The magic as OpenMesh parses it: [ST][C][N][4][n]OFF [BINARY].
+    const auto at = [&header](size_t pos, const char* word) { return header.find(word, pos) == pos; };
+    size_t p = 0;
+    const bool texcoords = at(0, "ST");
+    p += texcoords ? 2 : 0;
+    const bool colors = p < header.size() && header[p] == 'C';
+    p += colors ? 1 : 0;
+    const bool normals = p < header.size() && header[p] == 'N';
+    p += normals ? 1 : 0;
+    if (p < header.size() && (header[p] == '4' || header[p] == 'n'))
+        malformed(path, "only OFF files of 3-D vertices are supported (the header is '" + header.substr(0, 16) + "')");
+    if (!at(p, "OFF"))
         malformed(path, "not an OFF file (it does not start with OFF)");
-    // Skip the rest of the magic line's words (BINARY) and comment lines before the counts.
-    std::string rest;
-    std::getline(in, rest);
-    const bool binary = rest.find("BINARY") != std::string::npos;
-    std::string line;
-    while (std::getline(in, line))
-    {
-        const size_t first = line.find_first_not_of(" \t\r");
-        if (first != std::string::npos && line[first] != '#')
-            break;
-    }
-    std::istringstream ls(line);
-    std::string a, b;
-    uint64_t nv = 0, nf = 0;
-    ls >> a >> b;
-    if (!parseCount(a, UINT64_MAX / 16, nv) || !parseCount(b, UINT64_MAX / 16, nf))
-        malformed(path, "the OFF header has no vertex and face counts (got '" + line + "')");
+    const bool binary = at(p + 4, "BINARY");
+    if (binary && (colors || texcoords))
+        malformed(path, "binary OFF files with colours or texture coordinates are not supported");
+    const int numbersPerVertex = normals ? 6 : 3;
+    uint32_t nv = 0, nf = 0, ne = 0;
+    if (binary)
+        in.read((char*)&nv, 4).read((char*)&nf, 4).read((char*)&ne, 4);
+    else
+        in >> nv >> nf >> ne;
+    if (!in)
+        malformed(path, "the OFF header has no vertex, face and edge counts on the line after OFF"
+                        " (comment lines there are not supported)");
     const uint64_t body = size - std::min<uint64_t>(size, (uint64_t)in.tellg());
     // ascii: "x y z" takes at least 6 characters, "3 a b c" 8; binary: 12 and 16 bytes.
-    const uint64_t v = binary ? 12 : 6, f = binary ? 16 : 8;
-    if (nv > body / v || nf > body / f || nv * v + nf * f > body)
+    const uint64_t v = binary ? 4 * numbersPerVertex : 2 * numbersPerVertex, f = binary ? 16 : 8;
+    if (nv > body / v || nf > body / f || (uint64_t)nv * v + (uint64_t)nf * f > body)
         malformed(path, "the header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                             " faces, more than the " + std::to_string(body) + " bytes after it can hold (truncated?)");
-    if (binary)
-        return;
-    uint64_t vertices = 0, faces = 0;
-    while (faces < nf && std::getline(in, line))
+    std::string rest;
+    for (uint32_t i = 0; i < nv && !in.eof(); i++)
     {
-        const size_t first = line.find_first_not_of(" \t\r");
-        if (first == std::string::npos || line[first] == '#')
-            continue;
-        if (vertices < nv)
-        {
-            vertices++;
-            continue;
-        }
-        std::istringstream fs(line);
-        std::string count;
-        uint64_t n = 0;
-        fs >> count;
-        if (!parseCount(count, size, n) || n > line.size() / 2)
-            malformed(path, "face " + std::to_string(faces) + " lists '" + count + "' corners on a line of " +
-                                std::to_string(line.size()) + " characters");
-        faces++;
+        float x = 0;
+        for (int k = 0; k < numbersPerVertex && in; k++)
+            binary ? (void)in.read((char*)&x, 4) : (void)(in >> x);
+        if (!in)
+            malformed(path, "vertex " + std::to_string(i) + " does not hold " + std::to_string(numbersPerVertex) +
+                                " readable numbers (a word, a number out of range, or the file ends)");
+        if (!binary)
+            std::getline(in, rest);
     }
-    if (vertices < nv || faces < nf)
-        malformed(path, "the file ends after " + std::to_string(vertices) + " of " + std::to_string(nv) +
-                            " vertices and " + std::to_string(faces) + " of " + std::to_string(nf) + " faces (truncated)");
+    for (uint32_t i = 0; i < nf; i++)
+    {
+        uint32_t n = 0;
+        binary ? (void)in.read((char*)&n, 4) : (void)(in >> n);
+        if (!in)
+            malformed(path, "face " + std::to_string(i) + " has no readable corner count (a word, a number out"
+                                                          " of range, or the file ends)");
+        const uint64_t left = size - std::min<uint64_t>(size, (uint64_t)in.tellg());
+        if (n > left / (binary ? 4 : 2))
+            malformed(path, "face " + std::to_string(i) + " lists '" + std::to_string(n) + "' corners, more than the " +
+                                std::to_string(left) + " bytes after it can hold");
+        for (uint32_t k = 0; k < n && in; k++)
+        {
+            uint32_t index = 0;
+            binary ? (void)in.read((char*)&index, 4) : (void)(in >> index);
+        }
+        if (!in)
+            malformed(path, "face " + std::to_string(i) + " does not hold " + std::to_string(n) +
+                                " readable vertex indices (a word, a number out of range, or the file ends)");
+        if (colors && !binary)
+            std::getline(in, rest);
+    }
 }
 
 void checkObj(const std::string& path)

@@ -6,13 +6,23 @@
 # checks leaks; there are no suppressions. scripts/run_tests.sh runs this when TRILATERAL_SANITIZE=1.
 #
 # Environment (optional): TRILATERAL_SANITIZE_BUILD_DIR, the build folder (default
-# <repo>/build-sanitize); TRILATERAL_FUZZ_SECONDS, seconds of fuzzing per target (default 20;
-# 0 only runs the seed corpora); JOBS, parallel jobs (default: the number of CPUs).
+# <repo>/build-sanitize); TRILATERAL_FUZZ_SECONDS, the most seconds of fuzzing per target
+# (default 20; 0 only runs the seed corpora); TRILATERAL_FUZZ_SEED, libFuzzer's seed (default 1;
+# 0 draws one); JOBS, parallel jobs (default: the number of CPUs).
+#
+# By default the fuzzing is a fixed sequence: seed 1, a fresh scratch corpus and a fixed number of
+# runs per target (about 20 s each on a 2-core machine), so the same code gives the same verdict
+# on every run of the test command. To search for new faults, draw seeds and fuzz longer:
+#   TRILATERAL_FUZZ_SEED=0 TRILATERAL_FUZZ_SECONDS=600 TRILATERAL_FUZZ_RUNS=-1 scripts/run_sanitized.sh
+# and add what it finds to fuzz/corpus/<target>/ once fixed.
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${TRILATERAL_SANITIZE_BUILD_DIR:-$repo/build-sanitize}
 fuzz_seconds=${TRILATERAL_FUZZ_SECONDS:-20}
+fuzz_seed=${TRILATERAL_FUZZ_SEED:-1}
+# Runs per target (-1: until the time is up).
+declare -A fuzz_runs=([fuzz_trilateral_filter]=1500 [fuzz_tonemap]=1400 [fuzz_mesh_filter]=30000 [fuzz_mesh_reader]=7000)
 jobs=${JOBS:-$(nproc)}
 
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
@@ -42,16 +52,19 @@ ctest --test-dir "$build" --output-on-failure -j "$jobs" -E '^(install_downstrea
 if [ "$fuzz_seconds" -gt 0 ]; then
     for target in fuzz_trilateral_filter fuzz_tonemap fuzz_mesh_filter fuzz_mesh_reader; do
         [ -x "$build/bin/$target" ] || { echo "=== $target not built (OpenMesh missing?)"; continue; }
-        echo "=== Fuzzing $target for ${fuzz_seconds} s ($(date +%T))"
-        # New inputs go to a scratch corpus in the build folder; the repo's seeds are read only.
+        runs=${TRILATERAL_FUZZ_RUNS:-${fuzz_runs[$target]}}
+        echo "=== Fuzzing $target: seed $fuzz_seed, $runs runs, at most ${fuzz_seconds} s ($(date +%T))"
+        # New inputs go to a scratch corpus in the build folder, emptied first so that a run does
+        # not depend on the last one; the repo's seeds are read only.
         work="$build/fuzz/corpus/$target"
         artifacts="$build/fuzz/artifacts"
+        rm -rf "$work"
         mkdir -p "$work" "$artifacts"
         # -rss_limit_mb and -timeout turn a memory blow-up or a hang into a finding; the targets
         # bound their input sizes so that valid inputs stay far below both.
         log="$build/fuzz/$target.log"
         status=0
-        "$build/bin/$target" -max_total_time="$fuzz_seconds" -rss_limit_mb=2048 -timeout=30 \
+        "$build/bin/$target" -seed="$fuzz_seed" -runs="$runs" -max_total_time="$fuzz_seconds" -rss_limit_mb=2048 -timeout=30 \
             -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/$target-" \
             "$work" "$repo/fuzz/corpus/$target" >"$log" 2>&1 || status=$?
         grep -E '^(#[0-9]+ +DONE|INFO: seed corpus|stat::number_of_executed_units|SUMMARY)' "$log" || true
