@@ -54,3 +54,8 @@ endif()
 if(OPENCV_TRILATERAL_BUILD_TESTS AND BUILD_TESTING)
   add_subdirectory(test)
 endif()
+# libFuzzer targets (clang): scripts/run_sanitized.sh turns this on.
+option(TRILATERAL_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(TRILATERAL_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -20,6 +20,9 @@ packages=(
     # the standalone Python binding's tests, and the evaluation tools in ../shared/tools (and
     # scripts/eval_tonemap.py), run on Debian's python3 with numpy, cv2 and scipy
     python3-opencv python3-scipy
+    # the sanitized suite and the fuzz targets (scripts/run_sanitized.sh): clang, its ASan, UBSan
+    # and libFuzzer runtimes (libclang-rt-14-dev), and llvm-symbolizer for readable reports
+    clang-14 libclang-rt-14-dev llvm-14
     # the OpenCL path's test on a CPU device: the ICD loader, PoCL's CPU driver, and clinfo to
     # list the devices
     ocl-icd-libopencl1 pocl-opencl-icd clinfo

@@ -7,7 +7,9 @@
 # scripts/install_deps.sh first on a new machine.
 #
 # Environment (optional): TRILATERAL_BUILD_DIR, the standalone build folder (default <repo>/build);
-# JOBS, parallel jobs (default: the number of CPUs); and those of build_opencv_contrib.sh.
+# JOBS, parallel jobs (default: the number of CPUs); TRILATERAL_SANITIZE=1 (CI sets it) adds the
+# standalone suite under ASan/UBSan and the fuzz targets (scripts/run_sanitized.sh, with its
+# variables); and those of build_opencv_contrib.sh.
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -27,6 +29,10 @@ for t in python_binding install_downstream samples_command_line doc_warnings; do
         { echo "run_tests.sh: the standalone test '$t' is not registered (scripts/install_deps.sh?)" >&2; exit 1; }
 done
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
+
+if [ "${TRILATERAL_SANITIZE:-0}" = 1 ]; then
+    JOBS=$jobs bash "$repo/scripts/run_sanitized.sh"
+fi
 
 JOBS=$jobs bash "$repo/scripts/build_opencv_contrib.sh"
 

@@ -89,23 +89,44 @@ printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n' > "$work/tr
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n' > "$work/truncated_body.ply"
 printf 'OFF\n900000000 900000000 0\n0 0 0\n' > "$work/huge.off"
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n' > "$work/huge_face.off"
+# A vertex split over two lines shifts OpenMesh's reads; a number too large fails its stream.
+printf 'OFF\n3 2 0\n0 0 0\n1 0\n0\n0 1 0\n3 0 1 2\n3 0 1 1%080d\n' 0 > "$work/stream_fails.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 one 0\n3 0 1 2\n' > "$work/word.off"
+printf 'OFF\n# a comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > "$work/comment.off"
 cp "$work/ldr.png" "$work/picture.obj"
 cp "$work/ldr.png" "$work/picture.ply"
 cp "$work/ldr.png" "$work/picture.off"
 printf '# no vertices here\n' > "$work/empty.obj"
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n' > "$work/bad_index.obj"
+# Files that crash, abort or hang OpenMesh's readers (found by fuzz/fuzz_mesh_reader.cpp).
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf /1 2 3\n' > "$work/corner.obj"
+printf 'ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n' > "$work/property_first.ply"
+printf 'ply\nformat ascii \x01\x02\nelement vertex 1\nproperty float x\nend_header\n0\n' > "$work/version.ply"
 (
-    ulimit -v 1048576
+    if grep -q __asan_init "$mesh"; then
+        # A sanitized build (scripts/run_sanitized.sh): ASan reserves terabytes of address space
+        # for its shadow memory, so ulimit -v would stop it at start; its allocator bounds every
+        # allocation instead (a larger one aborts the run).
+        export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=1024"
+    else
+        ulimit -v 1048576
+    fi
     expect 1 "huge.ply: the header declares 2000000000 vertex records, more than" -- "$mesh" "$work/huge.ply" "$work/out.obj"
     expect 1 "truncated_header.ply: the PLY header has no end_header" -- "$mesh" "$work/truncated_header.ply" "$work/out.obj"
     expect 1 "huge_face.ply: face 0 lists 2147483647 values, more than the rest of the file holds" -- "$mesh" "$work/huge_face.ply" "$work/out.obj"
     expect 1 "truncated_body.ply: the file ends inside face 0" -- "$mesh" "$work/truncated_body.ply" "$work/out.obj"
     expect 1 "huge.off: the header declares 900000000 vertices and 900000000 faces, more than" -- "$mesh" "$work/huge.off" "$work/out.obj"
     expect 1 "huge_face.off: face 0 lists '1000000000' corners" -- "$mesh" "$work/huge_face.off" "$work/out.obj"
+    expect 1 "stream_fails.off: face 1 does not hold 3 readable vertex indices" -- "$mesh" "$work/stream_fails.off" "$work/out.obj"
+    expect 1 "word.off: vertex 2 does not hold 3 readable numbers" -- "$mesh" "$work/word.off" "$work/out.obj"
+    expect 1 "comment.off: the OFF header has no vertex, face and edge counts" -- "$mesh" "$work/comment.off" "$work/out.obj"
     expect 1 "picture.obj: not an OBJ file" -- "$mesh" "$work/picture.obj" "$work/out.obj"
     expect 1 "picture.ply: not a PLY file" -- "$mesh" "$work/picture.ply" "$work/out.obj"
     expect 1 "picture.off: not an OFF file" -- "$mesh" "$work/picture.off" "$work/out.obj"
     expect 1 "empty.obj: no vertices in the file" -- "$mesh" "$work/empty.obj" "$work/out.obj"
+    expect 1 "corner.obj: line 4: a face corner '/1' that does not start with a vertex index" -- "$mesh" "$work/corner.obj" "$work/out.obj"
+    expect 1 "property_first.ply: a property before any element" -- "$mesh" "$work/property_first.ply" "$work/out.obj"
+    expect 1 "version.ply: the PLY header holds a line with control" -- "$mesh" "$work/version.ply" "$work/out.obj"
     # A library error (cv::Exception) reaches the user as the first line of its message.
     expect 1 "^error: faces: row 0 has vertex index 98" -- "$mesh" "$work/bad_index.obj" "$work/out.obj"
     echo "subshell $passed $failures" > "$work/counts"

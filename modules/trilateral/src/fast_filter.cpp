@@ -10,41 +10,6 @@
 #include "stages_impl.hpp"
 #include "window.hpp"
 
-#include "fast_kernels.hpp"
-
-// The inner loop, once for the baseline instruction set and once for AVX2 with FMA, chosen at
-// run time.
-#define TRILATERAL_FAST_ISA baseline
-#include "fast_kernels.simd.hpp"
-#undef TRILATERAL_FAST_ISA
-#if (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__) && !defined(__AVX2__)
-#  define TRILATERAL_FAST_AVX2 1
-#  if defined(__clang__)
-#    pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
-#  else
-#    pragma GCC push_options
-#    pragma GCC target("avx2,fma")
-#  endif
-#  define TRILATERAL_FAST_ISA avx2
-#  include "fast_kernels.simd.hpp"
-#  undef TRILATERAL_FAST_ISA
-#  if defined(__clang__)
-#    pragma clang attribute pop
-#  else
-#    pragma GCC pop_options
-#  endif
-#else
-#  define TRILATERAL_FAST_AVX2 0
-#endif
-
-#if defined(__clang__)
-#  define TRI_FAST_IVDEP _Pragma("clang loop vectorize(assume_safety)")
-#elif defined(__GNUC__)
-#  define TRI_FAST_IVDEP _Pragma("GCC ivdep")
-#else
-#  define TRI_FAST_IVDEP
-#endif
-
 namespace cv {
 namespace trilateral {
 namespace impl {
@@ -223,7 +188,7 @@ Window<WT>::Window(const Layout& L, double sigma, int radius_, const FastCells& 
             outer.push_back(t.o[a]);
         delta.push_back(d);
         dx.push_back(t.o[D - 1]);
-        weight.push_back((WT)t.w);
+        logWeight.push_back((WT)std::log2(t.w));
         cheb.push_back((WT)t.cheb);
     }
 }
@@ -290,7 +255,6 @@ void boxAlongAxis(const Layout& L, int a, int h, const WT* in, WT* out)
                 {
                     const int lo = std::max(0, -d), hi = std::min(W, W - d);
                     const WT* q = p + d;
-                    TRI_FAST_IVDEP
                     for (int x = lo; x < hi; x++)
                         o[x] += q[x];
                 }
@@ -301,7 +265,6 @@ void boxAlongAxis(const Layout& L, int a, int h, const WT* in, WT* out)
             for (int d = lo; d <= hi; d++)
             {
                 const WT* q = p + d * s;
-                TRI_FAST_IVDEP
                 for (int x = 0; x < W; x++)
                     o[x] += q[x];
             }
@@ -361,35 +324,6 @@ void boxMoments(const Layout& L, const Field<WT>& grad, const Field<WT>& valid, 
     });
 }
 
-bool haveAvx2()
-{
-#if TRILATERAL_FAST_AVX2
-    // checkHardwareSupport honours OPENCV_CPU_DISABLE.
-    static const bool yes = checkHardwareSupport(CV_CPU_AVX2) && checkHardwareSupport(CV_CPU_FMA3);
-    return yes;
-#else
-    return false;
-#endif
-}
-
-inline void ringRow(const fastk::RingRowArgs<float>& a)
-{
-#if TRILATERAL_FAST_AVX2
-    if (haveAvx2())
-        return fastk::avx2::ringRow32f(a);
-#endif
-    fastk::baseline::ringRow32f(a);
-}
-
-inline void ringRow(const fastk::RingRowArgs<double>& a)
-{
-#if TRILATERAL_FAST_AVX2
-    if (haveAvx2())
-        return fastk::avx2::ringRow64f(a);
-#endif
-    fastk::baseline::ringRow64f(a);
-}
-
 /** Adds the terms of the taps [ring.begin, ring.end) of the window to the sums of every sample:
 the sum of weights in acc plane 0, the weighted gradient in planes 1..K. With moments (F not
 empty) the taps read the box moments F (see smoothGradientFieldFast), else the gradient itself. */
@@ -405,7 +339,7 @@ void accumulateRing(const Layout& L, const Field<WT>& grad, const Field<WT>& F, 
         int coords[kMaxDims];
         std::vector<ptrdiff_t> delta;
         std::vector<int> dx;
-        std::vector<WT> weight;
+        std::vector<WT> logWeight;
         size_t current = (size_t)-1;
         for (int item = range.start; item < range.end; item++)
         {
@@ -413,7 +347,7 @@ void accumulateRing(const Layout& L, const Field<WT>& grad, const Field<WT>& F, 
             if (line != current)
             {
                 L.lineCoords(line, coords);
-                delta.clear(); dx.clear(); weight.clear();
+                delta.clear(); dx.clear(); logWeight.clear();
                 for (int t = ring.begin; t < ring.end; t++)
                 {
                     bool inside = true;
@@ -426,15 +360,15 @@ void accumulateRing(const Layout& L, const Field<WT>& grad, const Field<WT>& F, 
                         continue;
                     delta.push_back(w.delta[t]);
                     dx.push_back(w.dx[t]);
-                    weight.push_back(w.weight[t]);
+                    logWeight.push_back(w.logWeight[t]);
                 }
                 current = line;
             }
-            fastk::RingRowArgs<WT> a;
+            kernels::CellRowArgs<WT> a;
             a.grad = grad.data;
             a.field = moments ? F.data : grad.data;
             a.m2 = moments ? F.plane(K) : nullptr;
-            a.frac = moments ? F.plane(K + 1) : (valid.empty() ? nullptr : valid.data);
+            a.valid = moments ? F.plane(K + 1) : (valid.empty() ? nullptr : valid.data);
             a.sums = acc.data;
             a.total = n;
             a.lineStart = (ptrdiff_t)(line * W);
@@ -442,12 +376,13 @@ void accumulateRing(const Layout& L, const Field<WT>& grad, const Field<WT>& F, 
             a.width = W;
             a.x0 = (item % chunks) * kChunk;
             a.x1 = std::min(W, a.x0 + (int)kChunk);
-            a.delta = delta.data();
-            a.dx = dx.data();
-            a.weight = weight.data();
-            a.count = (int)delta.size();
+            a.taps = kernels::TapRow<WT>();
+            a.taps.delta = delta.data();
+            a.taps.dx = dx.data();
+            a.taps.logWeight = logWeight.data();
+            a.taps.count = (int)delta.size();
             a.S2 = S2;
-            ringRow(a);
+            kernels::accumulateCellsRow(a);
         }
     });
 }
@@ -512,10 +447,9 @@ void filterDetailFieldFast(const Layout& L, const Field<WT>& src, const Field<WT
     CV_Assert(gtheta.components == C * D && radius.components == 1);
     out.create(C, n);
     const Window<WT> window(L, sigmaSpace, windowRadius, FastCells::defaults());
-    const kernels::KernelTable<WT>& kern = kernels::table<WT>();
-    const WT negInv = (WT)negInvTwoSigma2(sigmaRange, C);
+    const WT scale = (WT)(negInvTwoSigma2(sigmaRange, C) * 1.4426950408889634074);   // log2(e)
 
-    forEachChunk(L, window, C + 1, [&](size_t line, int x0, int x1, const LineTaps<WT>& taps, WT* scratch) {
+    forEachChunk(L, window, [&](size_t line, int x0, int x1, const LineTaps<WT>& taps) {
         const ptrdiff_t lineStart = (ptrdiff_t)(line * W);
         int hmax = -1;
         for (int x = x0; x < x1; x++)
@@ -528,7 +462,6 @@ void filterDetailFieldFast(const Layout& L, const Field<WT>& src, const Field<WT
         a.radius = radius.data;
         a.out = out.data;
         a.valid = valid.empty() ? nullptr : valid.data;
-        a.scratch = scratch;
         a.total = n;
         a.lineStart = lineStart;
         a.C = C;
@@ -537,8 +470,8 @@ void filterDetailFieldFast(const Layout& L, const Field<WT>& src, const Field<WT
         a.x0 = x0;
         a.x1 = x1;
         a.taps = taps.row(taps.endForRadius[std::min(hmax, windowRadius)]);
-        a.negInvTwoSigma2 = negInv;
-        kern.filterDetailRow(a);
+        a.rangeScale = scale;
+        kernels::filterDetailRow(a);
     });
 }
 

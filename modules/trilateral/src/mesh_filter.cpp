@@ -16,7 +16,7 @@ namespace trilateral {
 
 TrilateralMeshStatistics::TrilateralMeshStatistics()
     : vertices(0), faces(0), edges(0), boundaryEdges(0), nonManifoldEdges(0), repeatedIndexFaces(0),
-      duplicateFaces(0), zeroAreaFaces(0), isolatedVertices(0), relaxedVertices(0), guardedVertices(0), passes(0),
+      duplicateFaces(0), zeroAreaFaces(0), isolatedVertices(0), impulseVertices(0), relaxedVertices(0), guardedVertices(0), passes(0),
       solverIterations(0)
 {
 }
@@ -25,11 +25,9 @@ namespace mesh {
 
 namespace {
 
-bool finite(double v) { return cvIsNaN(v) == 0 && cvIsInf(v) == 0; }
-
 void checkNonNegative(double v, const char* name, bool zeroDerives = true)
 {
-    if (!(finite(v) && v >= 0))
+    if (!(impl::isFinite(v) && v >= 0))
         CV_Error_(Error::StsOutOfRange, ("%s must be finite and >= 0%s, got %g", name, zeroDerives ? " (0: derive)" : "", v));
 }
 
@@ -56,7 +54,8 @@ void checkOverrides(const TrilateralMeshParams& o)
 struct Input
 {
     Mat like;                   //!< the vertices as given (layout and type of the outputs)
-    std::vector<Vec3d> X;
+    std::vector<Vec3d> X;       //!< the positions the filter starts from (impulses removed)
+    std::vector<Vec3d> given;   //!< the positions as given, when X differs from them
     Topology topo;
     FaceGeometry geom;
 };
@@ -82,6 +81,23 @@ void loadNormals(InputArray normals, int n, const char* name, std::vector<Vec3d>
     }
 }
 
+/** Step 0: impulses removed from the input positions (see removeImpulses); the filter then
+treats the result as its input. Returns the number of vertices moved. */
+int removeInputImpulses(Input& in)
+{
+    std::vector<double> edge;
+    vertexEdgeLengths(in.topo, in.X, edge);
+    std::vector<Vec3d> X = in.X;
+    const int n = removeImpulses(in.topo, X, edge);
+    if (n > 0)
+    {
+        in.given.swap(in.X);
+        in.X.swap(X);
+        computeFaceGeometry(in.topo, in.X, in.geom);
+    }
+    return n;
+}
+
 //! What one call of the filter is asked to do.
 struct Settings
 {
@@ -91,12 +107,18 @@ struct Settings
     Ptr<TrilateralMeshProgress> progress;
 };
 
+void checkIterations(int iterations)
+{
+    CV_CheckGE(iterations, -1, "iterations must be >= 0 (-1: derive)");
+    CV_CheckLE(iterations, kMaxIterations, "iterations must be at most 100 (the passes' cost ceiling)");
+}
+
 void checkSettings(const Settings& s)
 {
     checkNonNegative(s.sigmaSpace, "sigmaSpace");
     impl::checkBeta(s.beta);
     impl::checkTuning(s.tuning);
-    CV_CheckGE(s.iterations, -1, "iterations must be >= 0 (-1: derive)");
+    checkIterations(s.iterations);
     checkOverrides(s.overrides);
     resolveSolver(s.solver);
 }
@@ -167,9 +189,14 @@ TrilateralMeshParams deriveForMesh(const Input& in, const std::vector<Vec3d>& N,
     m.meanEdge = meanEdgeLength(t, in.geom, in.X);
     const double sigma = s.sigmaSpace > 0 ? s.sigmaSpace : sigmaPerEdge(solver) * m.meanEdge;
     localScales(t, edge, sigma, m.meanEdge, s.sigmaSpace == 0, atVertex, atFace);
+    // Before the first search (the spread's, within sigma): the filter's windows are 2 sigma wide.
+    LocalScale windows = atVertex;
+    windows.windowPerSigma = kWindowPerSigma;
+    checkWindowWork(t, in.X, windows, "sigmaSpace");
     m.spread = sigma > 0 ? normalSpread(t, in.X, N, atVertex) : 0.0;
     m.noise = positionNoise(t, in.X, N, edge);
     m.tangentNoise = tangentNoise(t, in.X, N, edge);
+    m.normalVariation = normalVariation(t, in.geom);
     const TrilateralMeshParams p = deriveParams(m, s.sigmaSpace, s.beta, s.tuning, solver, s.iterations, s.overrides);
     scaleRanges(p, atVertex, atFace);
     return p;
@@ -337,8 +364,8 @@ void finish(const Input& in, int solver, const std::vector<Vec3d>& given, PassSt
     const Topology& t = in.topo;
     if (!st.target.empty())
     {
-        // No face may end turned over both from the input and from its filtered normal.
-        out.stats.guardedVertices = guardFoldOvers(t, in.X, st.target, st.X);
+        // No face may end turned over both from the input as given and from its filtered normal.
+        out.stats.guardedVertices = guardFoldOvers(t, in.given.empty() ? in.X : in.given, st.target, st.X);
         if (out.stats.guardedVertices > 0 && solver == TRILATERAL_MESH_SOLVER_LEAST_SQUARES)
         {
             computeFaceGeometry(t, st.X, st.g);
@@ -365,6 +392,8 @@ Outcome run(InputArray vertices, InputArray faces, OutputArray dst, InputArray n
         releaseOutputs(dst, dstNormals);
         return out;
     }
+    if (s.tuning == TRILATERAL_TUNING_NOISE_AWARE)
+        out.stats.impulseVertices = removeInputImpulses(in);
     PassState st;
     st.X = in.X;
     st.g = in.geom;
@@ -439,7 +468,7 @@ public:
     int getIterations() const CV_OVERRIDE { return s_.iterations; }
     void setIterations(int v) CV_OVERRIDE
     {
-        CV_CheckGE(v, -1, "iterations must be >= 0 (-1: derive)");
+        checkIterations(v);
         s_.iterations = v;
     }
     int getSolver() const CV_OVERRIDE { return s_.solver; }
@@ -516,7 +545,7 @@ private:
 
 void checkStageParams(const TrilateralMeshParams& p)
 {
-    CV_Check(p.sigmaSpace, finite(p.sigmaSpace) && p.sigmaSpace > 0, "params.sigmaSpace must be finite and > 0");
+    CV_Check(p.sigmaSpace, impl::isFinite(p.sigmaSpace) && p.sigmaSpace > 0, "params.sigmaSpace must be finite and > 0");
     checkNonNegative(p.windowRadius, "params.windowRadius", false);
     checkNonNegative(p.sigmaNormal, "params.sigmaNormal", false);
     checkNonNegative(p.regionThreshold, "params.regionThreshold", false);
@@ -573,7 +602,7 @@ void meshVertexNormals(InputArray vertices, InputArray faces, OutputArray normal
 void smoothMeshNormals(InputArray vertices, InputArray faces, InputArray normals, OutputArray smoothed,
                        double sigmaSpace, double sigmaNormal, double windowRadius)
 {
-    CV_Check(sigmaSpace, finite(sigmaSpace) && sigmaSpace > 0, "sigmaSpace must be finite and > 0");
+    CV_Check(sigmaSpace, impl::isFinite(sigmaSpace) && sigmaSpace > 0, "sigmaSpace must be finite and > 0");
     checkNonNegative(sigmaNormal, "sigmaNormal", false);
     checkNonNegative(windowRadius, "windowRadius", false);
     Input in;
@@ -588,6 +617,7 @@ void smoothMeshNormals(InputArray vertices, InputArray faces, InputArray normals
     LocalScale scale;
     scale.sigma.assign(in.X.size(), sigmaSpace);
     scale.windowPerSigma = windowRadius / sigmaSpace;
+    checkWindowWork(in.topo, in.X, scale, "windowRadius");
     smoothVertexNormals(in.topo, in.X, N, scale, sigmaNormal, out);
     writePoints(out, in.like, smoothed);
 }
@@ -608,7 +638,9 @@ void trilateralMeshVertices(InputArray vertices, InputArray faces, InputArray sm
         return;
     }
     std::vector<int> regions;
-    filterVertices(in.topo, in.X, in.geom, Nt, params, uniformScale((int)in.X.size(), params), Nout, Xout, &regions);
+    const LocalScale scale = uniformScale((int)in.X.size(), params);
+    checkWindowWork(in.topo, in.X, scale, "params.windowRadius");
+    filterVertices(in.topo, in.X, in.geom, Nt, params, scale, Nout, Xout, &regions);
     writePoints(Xout, in.like, dst);
     if (dstNormals.needed())
         writePoints(Nout, in.like, dstNormals);
@@ -623,6 +655,7 @@ void trilateralMeshFaceNormals(InputArray vertices, InputArray faces, OutputArra
     loadMesh(vertices, faces, in);
     std::vector<Vec3d> out;
     std::vector<int> regions;
+    checkWindowWork(in.topo, in.X, uniformScale((int)in.X.size(), params), "params.windowRadius");
     filterFaceNormals(in.topo, in.geom, params, uniformScale((int)in.topo.faces.size(), params), out, &regions);
     if (out.empty())
     {
@@ -738,6 +771,20 @@ double estimateMeshNoise(InputArray vertices, InputArray faces)
     std::vector<double> edge;
     vertexEdgeLengths(in.topo, in.X, edge);
     return positionNoise(in.topo, in.X, N, edge);
+}
+
+int removeMeshImpulses(InputArray vertices, InputArray faces, OutputArray dst)
+{
+    Input in;
+    loadMesh(vertices, faces, in);
+    if (in.X.empty())
+    {
+        dst.release();
+        return 0;
+    }
+    const int n = removeInputImpulses(in);
+    writePoints(in.X, in.like, dst);
+    return n;
 }
 
 } // namespace stages

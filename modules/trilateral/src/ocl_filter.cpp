@@ -59,7 +59,7 @@ struct DeviceTaps
         {
             x[t] = w.dx[t];
             y[t] = w.outer[t];   // D = 2: the one outer axis is y
-            c[t] = w.weight[t];
+            c[t] = std::exp2(w.logWeight[t]);
             h[t] = w.cheb[t];
             endForRadius[(int)w.cheb[t]] = t + 1;
         }

@@ -5,10 +5,15 @@
 #ifndef OPENCV_TRILATERAL_PRECOMP_HPP
 #define OPENCV_TRILATERAL_PRECOMP_HPP
 
+#ifndef __OPENCV_BUILD
+#include "cpu_dispatch_standalone.hpp"   // first: it sets what OpenCV's headers read
+#endif
+
 #include "opencv2/core.hpp"
 #include "opencv2/core/utility.hpp"
 #include "opencv2/trilateral.hpp"
-#include "opencv2/trilateral/stages.hpp"
+#include "common.hpp"
+#include "stages.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,6 +5,7 @@
 #ifndef OPENCV_TRILATERAL_STAGES_IMPL_HPP
 #define OPENCV_TRILATERAL_STAGES_IMPL_HPP
 
+#include "common.hpp"
 #include "signal.hpp"
 #include "tiling.hpp"
 
@@ -82,8 +83,10 @@ void checkSigmaSpace(double sigmaSpace);
 void checkBeta(double beta);
 void checkTuning(int tuning);
 void checkTileSize(int tileSize);
-//! -1/(2 sigma^2 C), clamped so that a zero sigma gives a large finite factor.
-double negInvTwoSigma2(double sigma, int channels);
+// trilateral_filter.cpp
+//! The filter's cost ceiling (trilateral_filter.hpp, "Limits"): a cv::Exception naming
+//! sigmaSpace when the window's bounding box of taps at every sample exceeds 2^38 evaluations.
+void checkWork(const Layout& L, int windowRadius, double sigmaSpace);
 
 }}} // namespace cv::trilateral::impl
 

@@ -18,6 +18,22 @@ namespace cv {
 namespace trilateral {
 namespace impl {
 
+//! The filter's cost ceiling (trilateral_filter.hpp, "Limits"): each stage evaluates at most the
+//! window's bounding box of taps for every sample.
+const double kMaxTapEvaluations = 274877906944.0;   // 2^38
+
+void checkWork(const Layout& L, int windowRadius, double sigmaSpace)
+{
+    double box = 1;
+    for (int a = 0; a < L.ndims; a++)
+        box *= 2.0 * std::min(windowRadius, L.size[a] - 1) + 1;
+    if (box * (double)L.total > kMaxTapEvaluations)
+        CV_Error_(Error::StsOutOfRange,
+                  ("sigmaSpace = %g is too large for this signal: a window of radius %d (%.3g taps in its "
+                   "bounding box) at each of %zu samples exceeds the limit of 2^38 tap evaluations",
+                   sigmaSpace, windowRadius, box, L.total));
+}
+
 namespace {
 
 struct FilterOptions
@@ -35,7 +51,7 @@ struct Maps
 
 void checkOverrides(const TrilateralParams& o)
 {
-    auto ok = [](double v) { return cvIsNaN(v) == 0 && cvIsInf(v) == 0 && v >= 0; };
+    auto ok = [](double v) { return isFinite(v) && v >= 0; };
     CV_Check(o.sigmaGradient, ok(o.sigmaGradient), "sigmaGradient override must be finite and >= 0 (0: derive)");
     CV_Check(o.regionThreshold, ok(o.regionThreshold), "regionThreshold override must be finite and >= 0 (0: derive)");
     CV_Check(o.sigmaRange, ok(o.sigmaRange), "sigmaRange override must be finite and >= 0 (0: derive)");
@@ -61,6 +77,7 @@ TrilateralParams statsAndParams(const Layout& L, const Field<WT>& I, const Field
                                 double sigmaSpace, double beta, int tuning, const TrilateralParams& overrides)
 {
     const int r = windowRadiusFor(L, sigmaSpace);
+    checkWork(L, r, sigmaSpace);
     const double spread = gradientSpreadField(L, grad, I.components, valid, sigmaSpace);
     const double noise = tuning == TRILATERAL_TUNING_NOISE_AWARE ? estimateNoiseField(L, I, valid) : 0.0;
     return deriveParamsFromStats(L.ndims, sigmaSpace, beta, tuning, spread, noise, r, overrides);
@@ -95,6 +112,7 @@ TrilateralParams tiledParams(const Mat& src, const Layout& L, int tile, double s
 {
     const int D = L.ndims, C = src.channels();
     const int r = windowRadiusFor(L, sigmaSpace);
+    checkWork(L, r, sigmaSpace);
     const int hs = (int)std::floor(sigmaSpace) + 1;
     const bool noiseAware = tuning == TRILATERAL_TUNING_NOISE_AWARE;
     const NoisePlan plan = NoisePlan::of(L, C);
@@ -434,7 +452,7 @@ public:
 private:
     static void checkOverride(double v, const char* name)
     {
-        if (!(cvIsNaN(v) == 0 && cvIsInf(v) == 0 && v >= 0))
+        if (!(impl::isFinite(v) && v >= 0))
             CV_Error_(Error::StsOutOfRange, ("%s must be finite and >= 0 (0: derive), got %g", name, v));
     }
     static void copyOrRelease(const Mat& m, OutputArray out)

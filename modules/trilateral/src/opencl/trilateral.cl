@@ -218,7 +218,7 @@ __kernel void moments_normalize(__global float* F, int W, int H, float invVolume
     F[(K + 1) * n + i] = cnt * invVolume;
 }
 
-// The fast mode's cells over boxes (fast_kernels.simd.hpp): the gradients of a box as an
+// The fast mode's cells over boxes (CellStage of kernels.simd.hpp): the gradients of a box as an
 // isotropic Gaussian around their mean, the expected range weight and weighted gradient. The box's
 // share that exists (plane K + 1) is 0 outside the image.
 __kernel void smooth_moments(__global const float* g, __global const float* F, __global float* sums,

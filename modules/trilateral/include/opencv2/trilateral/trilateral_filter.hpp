@@ -33,19 +33,20 @@ enum TrilateralTuning
 
 /** @brief The full parameter set of the trilateral filter, as derived for one signal.
 
-After a call, TrilateralFilter::getUsedParams returns the values that were actually used; the
-same structure is what cv::trilateral::stages::deriveParams computes.
+After a call, TrilateralFilter::getUsedParams returns the values that were actually used.
 
 Noise floors of TRILATERAL_TUNING_NOISE_AWARE, with \f$D\f$ the number of spatial axes,
-\f$\hat\sigma_n\f$ the estimated noise (noiseSigma, see stages::estimateNoise) and
+\f$\hat\sigma_n\f$ the estimated noise (noiseSigma: the median absolute product of [1 -2 1] second
+differences over the axes, times \f$1.4826/\sqrt{6^D}\f$) and
 \f$\nu = 2\sqrt{D}\,\hat\sigma_n\f$ the typical norm of the difference of two noisy forward-difference
 gradients:
 - \f$\sigma_{s\theta} \ge 3\nu\f$: the gradient smoothing averages noise instead of rejecting it;
 - \f$R \ge \nu\f$: one noisy gradient difference does not end a region;
 - \f$\sigma_s \ge 4\hat\sigma_n\f$: the detail noise (about \f$\sqrt{2}\hat\sigma_n\f$) stays inside the range Gaussian.
 
-On clean signals and typical photographs the floors are below the paper's values and the result
-equals TRILATERAL_TUNING_PAPER. On a noisy piecewise-linear 1-D signal (1200 samples, ramps of
+On piecewise-linear signals with little noise and on typical photographs the floors are below the
+paper's values and the result equals TRILATERAL_TUNING_PAPER. On smooth curved 1-D signals the
+noise estimate reads the curvature as noise (stages::estimateNoise), and the floors may act. On a noisy piecewise-linear 1-D signal (1200 samples, ramps of
 slope 0.04, steps of 2.5-4, \f$\sigma_{c\theta} = 4\f$) the RMSE against the clean signal at noise
 0.03 is 0.011 with the floors, 0.025 with the paper's rules (the regions collapse), and 0.017 for
 cv::bilateralFilter at its best range sigma.
@@ -62,7 +63,8 @@ struct CV_EXPORTS_W_SIMPLE TrilateralParams
     CV_PROP_RW double regionThreshold;
     //! \f$\sigma_s\f$: standard deviation of the range Gaussian of the detail filter (Eqs. 8-9).
     CV_PROP_RW double sigmaRange;
-    //! Truncation radius of the domain Gaussians, \f$\lceil 3\sigma_c \rceil\f$, in samples.
+    //! Truncation radius of the domain Gaussians, \f$\lceil 3\sigma_c \rceil\f$, in samples; at most the
+    //! signal's diagonal \f$\lceil (\sum_a (n_a-1)^2)^{1/2} \rceil\f$ (a larger ball holds no other sample).
     CV_PROP_RW int windowRadius;
     //! Highest min-max stack level searched; level k covers a square of half-width \f$\min(2^k-1, \f$ windowRadius\f$)\f$.
     CV_PROP_RW int maxRegionLevel;
@@ -118,6 +120,23 @@ conversion is made: filter the space you want smoothed (e.g. convert to Lab firs
   full window even when R is 0);
 - windows are clipped at the signal's border (samples outside do not exist; weights are
   renormalised). Reflecting the signal instead would make ramps at a border non-linear.
+
+**Limits.** Work is bounded for every argument that passes the checks below (which throw a
+cv::Exception naming the argument):
+- sigmaSpace (finite, > 0): the window radius \f$\lceil 3\sigma_{c\theta} \rceil\f$ and the radius of the
+  ball of Eq. 11 are clipped to the signal's diagonal; the result is the same, since a larger ball
+  holds no other sample and the Gaussian keeps its sigma. The remaining cost is one window of taps
+  per sample and stage: a call whose window (its bounding box, clipped to the signal) times the
+  number of samples exceeds \f$2^{38}\f$ (about 2.7e11) tap evaluations is refused with a
+  cv::Exception naming sigmaSpace, e.g. sigmaSpace above about 87 on a 1000x1000 image. A tiny
+  sigmaSpace gives every neighbour a weight of 0: the output is the input.
+- beta (in (0, 1]) and the overrides of TrilateralFilter (finite, >= 0) do not change the cost.
+  A value whose square overflows acts as an infinite one (range weights of 1; for R, no region
+  ends), one whose square underflows as 0 (only equal values keep a weight).
+- maxRegionLevel: a level above the top one (the lowest whose half-width reaches windowRadius)
+  acts as the top one, and getUsedParams reports the top one.
+- The functions of cv::trilateral::stages clip their windowRadius, level and ball radius to the
+  signal's diagonal in the same way.
 
 **Non-finite samples** (NaN or +-Inf in any channel of a floating-point signal) are treated as
 missing: they are copied unchanged to dst, take no part in filtering any other sample, and the
@@ -196,7 +215,7 @@ public:
     CV_WRAP virtual double getSigmaRange() const = 0;
     /** @copybrief getSigmaRange @see getSigmaRange */
     CV_WRAP virtual void setSigmaRange(double sigmaRange) = 0;
-    /** @brief Highest min-max stack level to search; -1 derives it from the window radius (default), 0 disables the region growth. */
+    /** @brief Highest min-max stack level to search; -1 derives it from the window radius (default), 0 disables the region growth; levels above the top one act as the top one. */
     CV_WRAP virtual int getMaxRegionLevel() const = 0;
     /** @copybrief getMaxRegionLevel @see getMaxRegionLevel */
     CV_WRAP virtual void setMaxRegionLevel(int maxRegionLevel) = 0;
