@@ -150,7 +150,12 @@ TrilateralParams tiledParams(const Mat& src, const Layout& L, int tile, double s
 fast mode, whose gradient cells read boxes beyond the window). The detail filter of a core sample
 reads the signal, G_theta and the region radius within windowRadius; the region reads G_theta
 within windowRadius of that; G_theta is right where the gradient is right within its reach, and
-the gradient one sample before an artificial edge of the box. */
+the gradient one sample before an artificial edge of the box. Along the innermost axis the box
+starts at a multiple of kTileAlign samples: the 2-D gradient smoothing adds the weight of a pair to
+its partner's sum in the order of the vector blocks of the line, so a tile's blocks must lie where
+they lie in the whole signal for the sums to be the same bit for bit. */
+enum { kTileAlign = 64 };   // a multiple of the lanes of any vector of floats or doubles
+
 template<typename WT>
 TrilateralParams runTiled(const Mat& src, Mat& dst, double sigmaSpace, double beta, int tuning,
                           const TrilateralParams& overrides, const FilterOptions& opt)
@@ -159,7 +164,8 @@ TrilateralParams runTiled(const Mat& src, Mat& dst, double sigmaSpace, double be
     const TrilateralParams P = tiledParams<WT>(src, L, opt.tileSize, sigmaSpace, beta, tuning, overrides);
     const int halo = (opt.fast ? fastGradientReach(P.windowRadius) : P.windowRadius) + P.windowRadius + 1;
     forEachTile(L, opt.tileSize, [&](const Box& core) {
-        const Box box = core.grown(L, halo, halo);
+        Box box = core.grown(L, halo, halo);
+        box.lo[L.ndims - 1] -= box.lo[L.ndims - 1] % kTileAlign;
         const Layout B = box.layout();
         Field<WT> I, valid, grad, G, radius, out;
         boxToPlanar(src, L, box, I, valid);

@@ -271,7 +271,8 @@ public:
     With tileSize > 0 and a signal longer than tileSize along some axis, the signal is filtered in
     tiles of tileSize samples along every spatial axis (smaller at the end of an axis), one after
     the other, each with a halo of 2 windowRadius + 1 samples (more in the fast mode, by the
-    reach of its gradient boxes): the extra memory is that of one
+    reach of its gradient boxes; up to 63 more before the tile along the innermost axis, so that
+    the vector blocks of a line fall where they fall untiled): the extra memory is that of one
     tile with its halo, and the result equals the untiled one exactly. The parameters are derived
     once for the whole signal, in a first pass over tiles with a halo of sigmaSpace + 1 samples
     that yields the same noise estimate and gradient spread as the untiled filter. The tiled mode
