@@ -260,8 +260,8 @@ public:
     input itself scores 36-57 dB there): a cheaper filter of the same family rather than the
     exact filter to rounding. Near the border a cell is counted whole or not at all.
 
-    **Speed and memory.** At sigmaSpace 8 on 1024x768 CV_32FC1 it ran about 7.5 times faster
-    than the exact filter and 5 times faster than cv::bilateralFilter with the same window; it
+    **Speed and memory.** At sigmaSpace 8 on 1024x768 CV_32FC1 it ran about 9 times faster
+    than the exact filter and 8 times faster than cv::bilateralFilter with the same window; it
     needs about 40 bytes of extra memory per sample of one CV_32F channel (the exact filter 25). */
     CV_WRAP virtual bool getFast() const = 0;
     /** @copybrief getFast @see getFast */
