@@ -136,7 +136,10 @@ PERF_TEST_P(TrilateralSigma, filter, Combine(Values(0, 1, 2), Values(2.0, 4.0, 8
     const double sigma = get<1>(GetParam());
     const Scene scene = makeScene(szXGA, CV_32FC1);
     Mat dst(szXGA, CV_32FC1);
-    const int d = 2 * stages::deriveParams(scene.noisy, sigma, 0.15, TRILATERAL_TUNING_NOISE_AWARE).windowRadius + 1;
+    // The trilateral filter's window (as in TrilateralVsBilateral): its Gaussians are truncated at windowRadius.
+    Ptr<TrilateralFilter> tri = createTrilateralFilter(sigma);
+    tri->filter(scene.noisy, dst);
+    const int d = 2 * tri->getUsedParams().windowRadius + 1;
 
     declare.in(scene.noisy).out(dst);
 
