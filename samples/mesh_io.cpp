@@ -281,12 +281,20 @@ void checkPly(const std::string& path)
         std::istringstream ls(line);
         std::string word;
         ls >> word;
+        // OpenMesh reads a header line word by word across line ends: a word too many (an element
+        // line that runs on into a property) makes it loop forever on what follows.
+        const auto noMoreWords = [&]() {
+            std::string extra;
+            if (ls >> extra)
+                malformed(path, "the PLY header has a word too many ('" + extra + "') on the line '" + line + "'");
+        };
         if (word == "format")
         {
             std::string version;
             ls >> format >> version;
             if (version != "1.0")
                 malformed(path, "the PLY header's format line has version '" + version + "' (1.0 expected)");
+            noMoreWords();
         }
         else if (word == "comment" || word == "obj_info")
             continue;
@@ -297,6 +305,7 @@ void checkPly(const std::string& path)
             ls >> e.name >> count;
             if (!parseCount(count, UINT64_MAX / 16, e.count))
                 malformed(path, "the header's element '" + e.name + "' has no count (got '" + count + "')");
+            noMoreWords();
             elements.push_back(e);
         }
         else if (word == "property")
@@ -307,6 +316,7 @@ void checkPly(const std::string& path)
             ls >> type;
             Property p;
             p.list = type == "list";
+            std::string name;
             if (p.list)
             {
                 ls >> countType >> itemType;
@@ -323,10 +333,16 @@ void checkPly(const std::string& path)
             }
             if (p.itemSize == 0 || (p.list && p.countSize == 0))
                 malformed(path, "the header has a property of unknown type: '" + line + "'");
+            if (!(ls >> name))
+                malformed(path, "the header has a property without a name: '" + line + "'");
+            noMoreWords();
             elements.back().props.push_back(p);
         }
         else if (word == "end_header")
+        {
+            noMoreWords();
             ended = true;
+        }
         else
             malformed(path, "the PLY header has a line that is not format, comment, obj_info, element, property "
                             "or end_header: '" + line + "'");

@@ -99,6 +99,7 @@ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n' > "$work/bad_index.obj"
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf /1 2 3\n' > "$work/corner.obj"
 printf 'ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n' > "$work/property_first.ply"
 printf 'ply\nformat ascii \x01\x02\nelement vertex 1\nproperty float x\nend_header\n0\n' > "$work/version.ply"
+printf 'ply\nformat ascii 1.0\nelement vertex 2 0 property list uchar ints\nend_header\n0 0 0\n1 0 0\n' > "$work/run_on.ply"
 (
     if grep -q __asan_init "$mesh"; then
         # A sanitized build (scripts/run_sanitized.sh): ASan reserves terabytes of address space
@@ -123,6 +124,7 @@ printf 'ply\nformat ascii \x01\x02\nelement vertex 1\nproperty float x\nend_head
     expect 1 "empty.obj: no vertices in the file" -- "$mesh" "$work/empty.obj" "$work/out.obj"
     expect 1 "corner.obj: line 4: a face corner '/1' that does not start with a vertex index" -- "$mesh" "$work/corner.obj" "$work/out.obj"
     expect 1 "property_first.ply: a property before any element" -- "$mesh" "$work/property_first.ply" "$work/out.obj"
+    expect 1 "run_on.ply: the PLY header has a word too many \('0'\)" -- "$mesh" "$work/run_on.ply" "$work/out.obj"
     expect 1 "version.ply: the PLY header holds a line with control" -- "$mesh" "$work/version.ply" "$work/out.obj"
     # A library error (cv::Exception) reaches the user as the first line of its message.
     expect 1 "^error: faces: row 0 has vertex index 98" -- "$mesh" "$work/bad_index.obj" "$work/out.obj"
