@@ -276,9 +276,10 @@ struct ColumnTaps
 {
     std::vector<int> index;
     std::vector<float> weight, offset;
+    int width;   // of the image: the taps of column x are at k * width + x
 
     ColumnTaps(int W, int w, int factor)
-        : index(4 * (size_t)W), weight(4 * (size_t)W), offset(4 * (size_t)W)
+        : index(4 * (size_t)W), weight(4 * (size_t)W), offset(4 * (size_t)W), width(W)
     {
         for (int x = 0; x < W; x++)
         {
@@ -432,20 +433,21 @@ struct HalfBoxes
         s2[b][x] = (float)(S2 - 2.0 * l0 * S0 + m.n * l0 * l0);
     }
 
-    /** For the pixels of the row: the smallest over the four boxes of the mean squared residual of
-    the plane with value -d[x] at the pixel (relative to the pixel's value) and slopes (a[x], b[x])
-    per pixel; flat planes when a is null. */
-    void residuals(const float* d, const float* a, const float* b, float* out) const
+    /** For the pixels x0 .. x0 + n - 1 of the row: the smallest over the four boxes of the mean
+    squared residual of the plane with value -d[x] at the pixel (relative to the pixel's value) and
+    slopes (a[x], b[x]) per pixel; flat planes when a is null. d, a, b and out start at pixel x0. */
+    void residuals(const float* d, const float* a, const float* b, float* out, int x0, int n) const
     {
         const float inv = 1.f / box[0].n;
-        for (int x = 0; x < W; x++)
+        for (int x = 0; x < n; x++)
             out[x] = FLT_MAX;
         for (int k = 0; k < 4; k++)
         {
             const Moments m = box[k];
-            const float *S0 = s0[k].data(), *S2 = s2[k].data(), *SU = su[k].data(), *SV = sv[k].data();
+            const float *S0 = s0[k].data() + x0, *S2 = s2[k].data() + x0, *SU = su[k].data() + x0,
+                        *SV = sv[k].data() + x0;
             if (a)
-                for (int x = 0; x < W; x++)
+                for (int x = 0; x < n; x++)
                 {
                     const float p = -d[x], ax = a[x], bx = b[x];
                     const float e = S2[x] - 2.f * (p * S0[x] + ax * SU[x] + bx * SV[x]) + m.n * p * p +
@@ -453,32 +455,35 @@ struct HalfBoxes
                     out[x] = std::min(out[x], e);
                 }
             else
-                for (int x = 0; x < W; x++)
+                for (int x = 0; x < n; x++)
                 {
                     const float p = -d[x];
                     out[x] = std::min(out[x], S2[x] - 2.f * p * S0[x] + m.n * p * p);
                 }
         }
-        for (int x = 0; x < W; x++)
+        for (int x = 0; x < n; x++)
             out[x] = std::max(0.f, out[x]) * inv;
     }
 };
 
-/** Scratch rows of one thread of the upsampling: per candidate (up to 16 tilted planes, then up to
-2 x 16 minority levels) its value, prior weight, exponent and half-box residual per pixel, and
-whether the pixel is near a bend. */
+/** Scratch of one thread of the upsampling for a run of up to kChunk pixels of a row (x0 .. x0 + W - 1):
+per candidate (up to 16 tilted planes, then up to 2 x 16 minority levels) its value, prior weight,
+exponent and half-box residual per pixel, and whether the pixel is near a bend. A run, not a whole
+row: the 4 x 48 scratch rows of a wide image outgrow the L2 cache, and a run without a pixel near a
+bend skips the half-box test. */
 struct UpsampleRow
 {
     static constexpr int kCandidates = 48;
+    static constexpr int kChunk = 128;
     std::vector<float> value, prior, expo, fit, accW, accP, d, a, b;
-    std::vector<uchar> nearBend;
-    int W;
-    explicit UpsampleRow(int width)
-        : value(kCandidates * (size_t)width), prior(kCandidates * (size_t)width), expo(kCandidates * (size_t)width),
-          fit(kCandidates * (size_t)width), accW(width), accP(width), d(width), a(width), b(width), nearBend(width),
-          W(width)
+    bool active[kCandidates];          // whether any pixel of the run has the candidate (prior > 0)
+    const uchar* nearBend = nullptr;   // of the run's pixels
+    int x0 = 0, W = 0;                 // the run: its first pixel and its length
+    UpsampleRow()
+        : value(kCandidates * (size_t)kChunk), prior(kCandidates * (size_t)kChunk), expo(kCandidates * (size_t)kChunk),
+          fit(kCandidates * (size_t)kChunk), accW(kChunk), accP(kChunk), d(kChunk), a(kChunk), b(kChunk)
     {}
-    float* at(std::vector<float>& v, int c) { return &v[(size_t)c * W]; }
+    float* at(std::vector<float>& v, int c) { return &v[(size_t)c * kChunk]; }
 };
 
 /** The candidates of one tap (row `i` of the reduced image, tap column `b`): the cell's tilted
@@ -490,34 +495,59 @@ void tapCandidates(const float* L, const float* B, const Vec2f* S, const Vec4f* 
                    UpsampleRow& r)
 {
     const int W = r.W;
-    const int* idx = &taps.index[(size_t)b * W];
-    const float* du = &taps.offset[(size_t)b * W];
-    const float* cw = &taps.weight[(size_t)b * W];
+    const size_t row = (size_t)b * taps.width + r.x0;
+    const int* idx = &taps.index[row];
+    const float* du = &taps.offset[row];
+    const float* cw = &taps.weight[row];
     float *pv = r.at(r.value, c), *pp = r.at(r.prior, c), *pe = r.at(r.expo, c), *pf = r.at(r.fit, c);
     float *av = r.at(r.value, m), *ap = r.at(r.prior, m), *ae = r.at(r.expo, m), *af = r.at(r.fit, m);
     float *bv = r.at(r.value, m + 1), *bp = r.at(r.prior, m + 1), *be = r.at(r.expo, m + 1), *bf = r.at(r.fit, m + 1);
+    // Most cells have no minorities: a minority slot that no pixel of the run has is marked
+    // inactive and left unfilled.
+    bool anyPlane = false, anyA = false, anyB = false;
+    for (int x = 0; x < W; x++)
+    {
+        const Vec4f& q = M[idx[x]];
+        const float sw = wv * cw[x];
+        anyPlane |= sw * (1.f - q[1] - q[3]) > 0.f;
+        anyA |= sw * q[1] > 0.f;
+        anyB |= sw * q[3] > 0.f;
+    }
+    r.active[c] = anyPlane;
+    r.active[m] = anyA;
+    r.active[m + 1] = anyB;
     for (int x = 0; x < W; x++)
     {
         const int j = idx[x];
         const Vec4f& q = M[j];
         const float sw = wv * cw[x];
         const float p = B[j] + S[j][0] * du[x] + S[j][1] * dv;
-        const float d = L[x] - p, da = L[x] - q[0], db = L[x] - q[2];
+        const float d = L[x] - p;
         pv[x] = p;
         pp[x] = sw * (1.f - q[1] - q[3]);
         pe[x] = d * d * negInv;
-        av[x] = q[0];
-        ap[x] = sw * q[1];
-        ae[x] = da * da * negInv;
-        bv[x] = q[2];
-        bp[x] = sw * q[3];
-        be[x] = db * db * negInv;
+    }
+    for (int k = 0; k < 2; k++)
+    {
+        if (!(k == 0 ? anyA : anyB))
+            continue;
+        float *mv = k == 0 ? av : bv, *mp = k == 0 ? ap : bp, *me = k == 0 ? ae : be;
+        for (int x = 0; x < W; x++)
+        {
+            const Vec4f& q = M[idx[x]];
+            const float sw = wv * cw[x], dm = L[x] - q[2 * k];
+            mv[x] = q[2 * k];
+            mp[x] = sw * q[2 * k + 1];
+            me[x] = dm * dm * negInv;
+        }
     }
     if (!boxes)
     {
         std::fill_n(pf, W, FLT_MAX);
-        std::fill_n(af, W, FLT_MAX);
-        std::fill_n(bf, W, FLT_MAX);
+        if (anyA)
+            std::fill_n(af, W, FLT_MAX);
+        if (anyB)
+            std::fill_n(bf, W, FLT_MAX);
         return;
     }
     // The half-box residuals, where the pixel is near a bend and the candidate takes part.
@@ -528,12 +558,14 @@ void tapCandidates(const float* L, const float* B, const Vec2f* S, const Vec4f* 
         r.a[x] = S[j][0] * invFactor;
         r.b[x] = S[j][1] * invFactor;
     }
-    boxes->residuals(r.d.data(), r.a.data(), r.b.data(), pf);
+    boxes->residuals(r.d.data(), r.a.data(), r.b.data(), pf, r.x0, W);
     for (int x = 0; x < W; x++)
         pf[x] = r.nearBend[x] && pp[x] > 0.f ? pf[x] : FLT_MAX;
     // Most cells have no minorities: their residuals are computed only where a pixel needs them.
     for (int k = 0; k < 2; k++)
     {
+        if (!(k == 0 ? anyA : anyB))
+            continue;
         const float* mv = k == 0 ? av : bv;
         const float* mp = k == 0 ? ap : bp;
         float* mf = k == 0 ? af : bf;
@@ -547,7 +579,7 @@ void tapCandidates(const float* L, const float* B, const Vec2f* S, const Vec4f* 
         }
         for (int x = 0; x < W; x++)
             r.d[x] = L[x] - mv[x];
-        boxes->residuals(r.d.data(), nullptr, nullptr, mf);
+        boxes->residuals(r.d.data(), nullptr, nullptr, mf, r.x0, W);
         for (int x = 0; x < W; x++)
             mf[x] = r.nearBend[x] && mp[x] > 0.f ? mf[x] : FLT_MAX;
     }
@@ -571,22 +603,19 @@ void weighCandidates(const float* L, float self, float boxN, float noise2, float
         best[x] = FLT_MAX;
     for (int c = 0; c < used; c++)
     {
+        if (!r.active[c])
+            continue;
         const float* f = r.at(r.fit, c);
         for (int x = 0; x < W; x++)
             best[x] = std::min(best[x], f[x]);
     }
     for (int x = 0; x < W; x++)
         scale[x] = best[x] < FLT_MAX ? -boxN / (2.f * (best[x] + noise2)) : 0.f;
-    // Candidates that no pixel of the row takes part in (most minority slots) are skipped.
-    bool active[UpsampleRow::kCandidates];
+    // Candidates that no pixel of the run takes part in (most minority slots) are skipped.
+    const bool* active = r.active;
     for (int c = 0; c < used; c++)
     {
-        const float* p = r.at(r.prior, c);
-        bool any = false;
-        for (int x = 0; x < W; x++)
-            any |= p[x] > 0.f;
-        active[c] = any;
-        if (!any)
+        if (!active[c])
             continue;
         float* e = r.at(r.expo, c);
         const float* f = r.at(r.fit, c);
@@ -654,8 +683,9 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
     const float noise2 = (float)(boxNoise * boxNoise);
     // Rows are independent: the result does not depend on the number of threads.
     parallel_for_(Range(0, H), [&](const Range& rows) {
-        UpsampleRow r(W);
+        UpsampleRow r;
         HalfBoxes boxes(radius, W);
+        std::vector<uchar> nearBend(W);
         for (int y = rows.start; y < rows.end; y++)
         {
             const double v = (y - 0.5 * (factor - 1)) / factor;
@@ -665,7 +695,7 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
             const float* L = guide.ptr<float>(y);
             // Pixels with a bend among their taps get the half-box test; the others keep the
             // plain weights, so that texture away from bends is left alone.
-            std::fill(r.nearBend.begin(), r.nearBend.end(), (uchar)0);
+            std::fill(nearBend.begin(), nearBend.end(), (uchar)0);
             bool anyBend = false;
             for (int a = 0; a < 4; a++)
             {
@@ -679,31 +709,41 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
                     const float* cw = &taps.weight[(size_t)b * W];
                     for (int x = 0; x < W; x++)
                         if (bendRow[idx[x]] && cw[x] > 0.f)
-                            r.nearBend[x] = 1;
+                            nearBend[x] = 1;
                 }
             }
             for (int x = 0; x < W && !anyBend; x++)
-                anyBend = r.nearBend[x] != 0;
+                anyBend = nearBend[x] != 0;
             if (anyBend)
                 boxes.compute(guide, y, L);
             int taps4 = 0;
             for (int a = 0; a < 4; a++)
                 taps4 += (i0 - 1 + a >= 0 && i0 - 1 + a < h) ? 4 : 0;
-            int c = 0;
-            for (int a = 0; a < 4; a++)
-            {
-                const int i = i0 - 1 + a;
-                if (i < 0 || i >= h)
-                    continue;
-                const float dv = (float)((y - cellCentre(i, factor, H)) / factor);
-                for (int b = 0; b < 4; b++, c++)
-                    tapCandidates(L, lowBase.ptr<float>(i), lowSlopes.ptr<Vec2f>(i), lowMinority.ptr<Vec4f>(i), taps, b,
-                                  wv[a], dv, negInv, 1.f / factor, anyBend ? &boxes : nullptr, c, taps4 + 2 * c, r);
-            }
-            weighCandidates(L, self, boxes.box[0].n, noise2, (float)kMinorityBoxCap, c, 3 * c, r);
             float* out = base.ptr<float>(y);
-            for (int x = 0; x < W; x++)
-                out[x] = r.accP[x] / r.accW[x];
+            for (int x0 = 0; x0 < W; x0 += UpsampleRow::kChunk)
+            {
+                r.x0 = x0;
+                r.W = std::min(UpsampleRow::kChunk, W - x0);
+                r.nearBend = &nearBend[x0];
+                bool runBend = false;
+                for (int x = 0; x < r.W && anyBend && !runBend; x++)
+                    runBend = r.nearBend[x] != 0;
+                int c = 0;
+                for (int a = 0; a < 4; a++)
+                {
+                    const int i = i0 - 1 + a;
+                    if (i < 0 || i >= h)
+                        continue;
+                    const float dv = (float)((y - cellCentre(i, factor, H)) / factor);
+                    for (int b = 0; b < 4; b++, c++)
+                        tapCandidates(L + x0, lowBase.ptr<float>(i), lowSlopes.ptr<Vec2f>(i), lowMinority.ptr<Vec4f>(i),
+                                      taps, b, wv[a], dv, negInv, 1.f / factor, runBend ? &boxes : nullptr, c,
+                                      taps4 + 2 * c, r);
+                }
+                weighCandidates(L + x0, self, boxes.box[0].n, noise2, (float)kMinorityBoxCap, c, 3 * c, r);
+                for (int x = 0; x < r.W; x++)
+                    out[x0 + x] = r.accP[x] / r.accW[x];
+            }
         }
     });
 }
