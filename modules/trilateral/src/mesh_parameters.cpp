@@ -136,6 +136,140 @@ double positionNoise(const Topology& t, const std::vector<Vec3d>& X, const std::
     return 1.4826 * median(d);
 }
 
+double coarseScaleNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                        const std::vector<double>& edge)
+{
+    const int nv = t.numVertices;
+    const Adjacency& A = t.vertexVertices;
+    std::vector<uchar> interior(nv, 0);
+    for (int v = 0; v < nv; v++)
+        interior[v] = A.count(v) > 0 && !t.onIrregularEdge[v] && N[v] != Vec3d() && edge[v] > 0;
+    // R = (I - A)^2 A^k X: the second difference of the positions averaged k times (A commutes
+    // with I - A). Vertices of no neighbour keep their position under A.
+    auto average = [&](const std::vector<Vec3d>& P, std::vector<Vec3d>& Q) {
+        Q.resize(nv);
+        for (int v = 0; v < nv; v++)
+        {
+            if (A.count(v) == 0)
+            {
+                Q[v] = P[v];
+                continue;
+            }
+            Vec3d c;
+            for (const int* u = A.begin(v); u != A.end(v); ++u)
+                c += P[*u];
+            Q[v] = c * (1.0 / A.count(v));
+        }
+    };
+    std::vector<Vec3d> P = X, Q;
+    for (int k = 0; k < kCoarseAveraging; k++)
+    {
+        average(P, Q);
+        P.swap(Q);
+    }
+    average(P, Q);
+    for (int v = 0; v < nv; v++)
+        Q[v] = P[v] - Q[v];             // (I - A) P
+    average(Q, P);
+    for (int v = 0; v < nv; v++)
+        P[v] = Q[v] - P[v];             // (I - A)^2 P
+    // The vertices of positionNoise, evenly subsampled to at most kCoarseSamples: the exact gain
+    // of a vertex costs its 2 + k rings.
+    std::vector<int> sample;
+    for (int v = 0; v < nv; v++)
+    {
+        bool ok = interior[v];
+        for (const int* u = A.begin(v); ok && u != A.end(v); ++u)
+            ok = interior[*u];
+        if (ok)
+            sample.push_back(v);
+    }
+    const size_t stride = std::max<size_t>(1, (sample.size() + kCoarseSamples - 1) / kCoarseSamples);
+    std::vector<int> chosen;
+    for (size_t i = 0; i < sample.size(); i += stride)
+        chosen.push_back(sample[i]);
+    std::vector<double> d(chosen.size(), -1.0);
+    parallel_for_(Range(0, (int)chosen.size()), [&](const Range& range) {
+        // Row v of (I - A)^2 A^k, as a sparse vector over a dense buffer.
+        std::vector<double> row(nv, 0.0), next(nv, 0.0);
+        std::vector<int> touched, touchedNext;
+        std::vector<uchar> in(nv, 0), inNext(nv, 0);
+        auto add = [](std::vector<double>& r, std::vector<uchar>& mark, std::vector<int>& list, int w, double x) {
+            if (!mark[w])
+            {
+                mark[w] = 1;
+                list.push_back(w);
+            }
+            r[w] += x;
+        };
+        for (int i = range.start; i < range.end; i++)
+        {
+            const int v = chosen[i];
+            // e_v (I - A), then (I - A) again, then A k times: x A spreads entry w over A's row w.
+            touched.clear();
+            add(row, in, touched, v, 1.0);
+            for (int step = 0; step < 2 + kCoarseAveraging; step++)
+            {
+                const bool difference = step < 2;
+                touchedNext.clear();
+                for (int w : touched)
+                {
+                    const double x = row[w];
+                    if (A.count(w) == 0)
+                    {
+                        // A keeps such a vertex: I - A is 0 there.
+                        if (!difference)
+                            add(next, inNext, touchedNext, w, x);
+                        continue;
+                    }
+                    if (difference)
+                        add(next, inNext, touchedNext, w, x);
+                    const double share = (difference ? -x : x) / A.count(w);
+                    for (const int* u = A.begin(w); u != A.end(w); ++u)
+                        add(next, inNext, touchedNext, *u, share);
+                }
+                for (int w : touched)
+                {
+                    row[w] = 0.0;
+                    in[w] = 0;
+                }
+                row.swap(next);
+                in.swap(inNext);
+                touched.swap(touchedNext);
+            }
+            double g2 = 0;
+            for (int w : touched)
+            {
+                g2 += row[w] * row[w];
+                row[w] = 0.0;
+                in[w] = 0;
+            }
+            if (g2 > 0)
+                d[i] = std::abs(P[v].dot(N[v])) / (std::sqrt(g2) * edge[v]);
+        }
+    }, stripesFor((int)chosen.size()));
+    std::vector<double> ok;
+    for (double x : d)
+        if (x >= 0)
+            ok.push_back(x);
+    return 1.4826 * median(ok);
+}
+
+double whiteNoise(double fine, double coarse)
+{
+    // Noise independent from vertex to vertex reads the same at both scales; the surface's own
+    // shape reads more at the coarse one, and its share at the fine one is taken as
+    // kFineShapeShare of that increase.
+    const double shape = std::max(0.0, coarse * coarse - fine * fine);
+    return std::sqrt(std::max(0.0, fine * fine - kFineShapeShare * shape));
+}
+
+double meshNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                 const std::vector<double>& edge)
+{
+    return whiteNoise(positionNoise(t, X, N, edge), coarseScaleNoise(t, X, N, edge));
+}
+
 double tangentNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
                     const std::vector<double>& edge)
 {

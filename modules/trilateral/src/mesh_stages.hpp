@@ -128,6 +128,23 @@ median absolute deviation). */
 double positionNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
                      const std::vector<double>& edge);
 
+/** positionNoise measured on the positions averaged kCoarseAveraging times over the neighbours
+(the residual (I - A)^2 A^k X, its gain computed exactly per vertex, on at most kCoarseSamples
+evenly spaced interior vertices). Independent noise reads the same as with positionNoise; the
+surface's shape, whose energy grows towards coarser scales, reads more. */
+double coarseScaleNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                        const std::vector<double>& edge);
+
+/** The noise of a mesh told from its shape by how it reads across scales: from the fine and
+coarse estimates (positionNoise, coarseScaleNoise), sqrt(fine^2 - kFineShapeShare (coarse^2 -
+fine^2)), at least 0. A coarse mesh whose features lie at the scale of its edges reads as noisy
+at the fine scale, but much more so at the coarse one, which independent noise does not. */
+double whiteNoise(double fine, double coarse);
+
+//! whiteNoise of the positions (see stages::estimateMeshNoise).
+double meshNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                 const std::vector<double>& edge);
+
 //! The second difference of a vertex position (see positionNoise), for the noise estimates and
 //! the impulse removal. scale is 0 where it is not defined.
 struct Residual
@@ -182,6 +199,9 @@ const double kMembraneWeight = 4.0;         //!< weight of the tangential membra
 const int kLeastSquaresPasses = 4, kClosedFormPasses = 2;
 const double kImpulseThreshold = 4.0;       //!< an impulse's residual, in deviations of the noise
 const double kImpulseFit = 0.7;             //!< share of the residual energy an impulse's pattern must explain
+const int kCoarseAveraging = 4;            //!< averagings of the coarse scale of the noise estimate
+const int kCoarseSamples = 8192;            //!< vertices at most whose coarse residual is measured
+const double kFineShapeShare = 0.11;        //!< fine-scale share of the shape's coarse-scale excess
 const double kDetailNoise = 0.04;           //!< noise a clean tessellation reads, in edges: not removed
 const int kImpulseRounds = 3;
 const int kMaxIterations = 100;             //!< passes at most (TrilateralMeshFilter's limits)
@@ -208,7 +228,7 @@ struct MeshMeasures
 {
     double meanEdge = 0;    //!< mean edge length
     double spread = 0;      //!< normalSpread
-    double noise = 0;       //!< positionNoise, in local edge lengths
+    double noise = 0;       //!< meshNoise, in local edge lengths
     double tangentNoise = 0;    //!< tangentNoise, in local edge lengths
     double normalVariation = 0; //!< normalVariation of the input
 };
