@@ -194,7 +194,7 @@ TrilateralMeshParams deriveForMesh(const Input& in, const std::vector<Vec3d>& N,
     windows.windowPerSigma = kWindowPerSigma;
     checkWindowWork(t, in.X, windows, "sigmaSpace");
     m.spread = sigma > 0 ? normalSpread(t, in.X, N, atVertex) : 0.0;
-    m.noise = positionNoise(t, in.X, N, edge);
+    m.noise = meshNoise(t, in.X, N, edge);
     m.tangentNoise = tangentNoise(t, in.X, N, edge);
     m.normalVariation = normalVariation(t, in.geom);
     const TrilateralMeshParams p = deriveParams(m, s.sigmaSpace, s.beta, s.tuning, solver, s.iterations, s.overrides);
@@ -770,7 +770,7 @@ double estimateMeshNoise(InputArray vertices, InputArray faces)
     areaWeightedVertexNormals(in.topo, in.geom, in.geom.normal, N);
     std::vector<double> edge;
     vertexEdgeLengths(in.topo, in.X, edge);
-    return positionNoise(in.topo, in.X, N, edge);
+    return meshNoise(in.topo, in.X, N, edge);
 }
 
 int removeMeshImpulses(InputArray vertices, InputArray faces, OutputArray dst)
