@@ -194,7 +194,8 @@ TrilateralMeshParams deriveForMesh(const Input& in, const std::vector<Vec3d>& N,
     windows.windowPerSigma = kWindowPerSigma;
     checkWindowWork(t, in.X, windows, "sigmaSpace");
     m.spread = sigma > 0 ? normalSpread(t, in.X, N, atVertex) : 0.0;
-    m.noise = meshNoise(t, in.X, N, edge);
+    // The closed form's constants were chosen with the fine-scale estimate alone.
+    m.noise = solver == TRILATERAL_MESH_SOLVER_CLOSED_FORM ? positionNoise(t, in.X, N, edge) : meshNoise(t, in.X, N, edge);
     m.tangentNoise = tangentNoise(t, in.X, N, edge);
     m.normalVariation = normalVariation(t, in.geom);
     const TrilateralMeshParams p = deriveParams(m, s.sigmaSpace, s.beta, s.tuning, solver, s.iterations, s.overrides);

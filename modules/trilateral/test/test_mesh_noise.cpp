@@ -162,6 +162,36 @@ TEST(TrilateralMeshNoise, never_worse_than_the_input_on_the_evaluation_meshes)
         GTEST_SKIP() << "no clean mesh in " << dir << "/data/mesh";
 }
 
+// A coarse mesh whose features lie at the scale of its edges (the decimated knight of the
+// evaluation, 1000 faces, of the half the constants were chosen on) reads as rough at the finest
+// scale as noise of 0.16 edge lengths, but much rougher at the coarse scale, which independent
+// noise does not: the estimate reads it as clean, so no pass runs, and still follows real noise.
+TEST(TrilateralMeshNoise, a_coarse_mesh_is_not_taken_for_noise)
+{
+    const std::string dir = sharedDataDir();
+    if (dir.empty())
+        GTEST_SKIP() << "evaluation data not found (TRILATERAL_SHARED_DIR)";
+    const Mesh clean = readMeshFile(dir + "/data/mesh/clean/libigl_decimated-knight.off");
+    if (clean.V.empty())
+        GTEST_SKIP() << "no decimated knight in " << dir << "/data/mesh/clean";
+    EXPECT_LT(stages::estimateMeshNoise(clean.V, clean.F), 0.04);
+    Ptr<TrilateralMeshFilter> f = createTrilateralMeshFilter();
+    Mesh out{Mat(), clean.F};
+    f->filter(clean.V, clean.F, out.V);
+    EXPECT_EQ(f->getStatistics().passes, 0);
+    EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
+    // Light noise reads light (below the tessellation's own level: no pass either); heavier noise
+    // is recovered within a quarter.
+    const Mesh light = addNoise(clean, NOISE_ALONG_NORMALS, 0.05, 41);
+    EXPECT_LT(stages::estimateMeshNoise(light.V, light.F), 0.05);
+    for (double level : {0.2, 0.5})
+    {
+        SCOPED_TRACE(level);
+        const Mesh noisy = addNoise(clean, NOISE_ALONG_NORMALS, level, 43);
+        EXPECT_NEAR(stages::estimateMeshNoise(noisy.V, noisy.F), level, 0.25 * level);
+    }
+}
+
 // Impulses (a few vertices displaced alone along their normal) are taken back onto the surface of
 // their neighbours; the vertices of a clean mesh, creases and corners included, stay.
 TEST(TrilateralMeshNoise, impulses_are_removed_and_creases_kept)
