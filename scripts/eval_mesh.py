@@ -266,10 +266,12 @@ def never_worse_table(rows, methods):
     for m in methods:
         worse = [r for r in rows if r["kind"] != "clean" and r[m]["ea"] > r["input"]["ea"]]
         total = len([r for r in rows if r["kind"] != "clean"])
+        # Every case of the module (what the never-worse bar is about); the first 12 of a peer's.
+        shown = worse if m in MODULE_METHODS else worse[:12]
         lst = ", ".join("%s %s %g (%.2f > %.2f)" % (r["mesh"], r["kind"], r["level"], r[m]["ea"], r["input"]["ea"])
-                        for r in worse[:12])
+                        for r in shown)
         out.append("- %s: output Ea above the input's in %d of %d noisy cases%s" %
-                   (METHOD_TEXT[m], len(worse), total, (": " + lst + (" ..." if len(worse) > 12 else "")) if worse else ""))
+                   (METHOD_TEXT[m], len(worse), total, (": " + lst + (" ..." if len(worse) > len(shown) else "")) if worse else ""))
     out.append("")
     clean = [r for r in rows if r["kind"] == "clean"]
     if clean:
