@@ -63,8 +63,9 @@ beyond the mesh's noise are first moved back onto the surface of their neighbour
 along its normals, \f$\hat\nu\f$ in local edge lengths (stages::estimateMeshNoise, after the
 impulses; distanceNoise is \f$\hat\nu\,\ell\f$), which the surface's own curvature does not enter.
 What a clean tessellation reads as noise (its irregular sampling, detail at the scale of its
-edges: up to 0.036 edge lengths on the clean CAD meshes the constants were chosen on) is not
-removed: the noise the parameters follow is \f$\nu = \sqrt{\max(0, \hat\nu^2 - 0.04^2)}\f$, so that
+edges: up to 0.036 edge lengths by the fine-scale estimate alone on the clean CAD meshes the
+constants were chosen on; 0 by the estimate across scales) is not removed: the noise the
+parameters follow is \f$\nu = \sqrt{\max(0, \hat\nu^2 - 0.04^2)}\f$, so that
 a clean mesh comes back nearly unchanged. In what follows \f$\hat\nu\f$ stands for that \f$\nu\f$ (but
 in normalNoise and distanceNoise, which report the estimate):
 - the ranges: \f$\sigma_{s\theta} = R = \sigma_{sN} = c \cdot 1.5\,\hat\nu\f$ and
@@ -98,9 +99,9 @@ It is about 2 for a closed surface, and small for a noisy plane, which §3.3's r
 hardly smooth.
 
 The constants were chosen on half of the meshes of the module's evaluation (see
-doc/mesh_denoising.md, which also gives the measurements behind them and where they fail: a mesh
-as coarse as its own detail, as a 1000-face figure, reads as noisy as noise of 0.15 edge lengths,
-by every statistic of its vertices tried, and is smoothed).
+doc/mesh_denoising.md, which also gives the measurements behind them and where they fail: on a
+mesh as coarse as its own detail, as a 1000-face figure, the impulse removal takes the sharpest
+tips for impulses).
 */
 struct CV_EXPORTS_W_SIMPLE TrilateralMeshParams
 {
@@ -532,7 +533,15 @@ surface gives offsets that vary slowly, so \f$r\f$ cancels them; independent noi
 averaging over neighbours), which is computed per vertex. The estimate is 1.4826 times the median
 of \f$|r_v| / (\lVert ((I - A)^2)_v \rVert\, \ell_v)\f$ over the vertices of no boundary or
 non-manifold edge whose neighbours are such vertices too (\f$\ell_v\f$: the mean length of the
-edges at v); 0 when there is none. */
+edges at v); 0 when there is none. That is the fine-scale estimate \f$\hat\nu_f\f$. The same on the
+positions averaged four times over the neighbours (the residual \f$(I - A)^2 A^4 X\f$, its norm
+per vertex computed exactly, on at most 8192 evenly spaced vertices) is the coarse-scale
+estimate \f$\hat\nu_c\f$: independent noise reads the same at both scales, the surface's shape
+more at the coarse one. The result is \f$\sqrt{\max(0, \hat\nu_f^2 - 0.11 (\hat\nu_c^2 -
+\hat\nu_f^2))}\f$, so that a coarse mesh whose features lie at the scale of its edges is not taken
+for noisy (0.11: the largest ratio \f$\hat\nu_f^2 / (\hat\nu_c^2 - \hat\nu_f^2)\f$ over the clean
+meshes the constants were chosen on, rounded up). The closed-form pipeline uses
+\f$\hat\nu_f\f$ alone. */
 CV_EXPORTS double estimateMeshNoise(InputArray vertices, InputArray faces);
 
 /** @brief The impulse removal that trilateralMeshFilter applies to its input
@@ -540,7 +549,7 @@ CV_EXPORTS double estimateMeshNoise(InputArray vertices, InputArray faces);
 mesh's noise, moved back onto the surface of their neighbours.
 
 With r_v the residual of estimateMeshNoise (the offset of v from the mean of its neighbours,
-less the mean of theirs) and \f$\hat\nu\f$ the noise estimate (at least 0.01 edge lengths), a
+less the mean of theirs) and \f$\hat\nu\f$ its fine-scale noise estimate (at least 0.01 edge lengths), a
 vertex is taken for an impulse when its residual along its normal exceeds 4 \f$\hat\nu\f$ (in
 units of its deviation under noise), is the largest among its neighbours', and the residuals of
 the vertex and its neighbours follow, to 70 % of their energy, the pattern an impulse h at v
