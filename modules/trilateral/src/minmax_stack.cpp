@@ -13,12 +13,57 @@
 
 #include "precomp.hpp"
 #include "stages_impl.hpp"
+#include "opencv2/core/hal/intrin.hpp"
 
 namespace cv {
 namespace trilateral {
 namespace impl {
 
 namespace {
+
+// The passes below are plain elementwise min/max and comparisons, on the baseline universal
+// intrinsics (SSE2 on x86, NEON, ...) with a scalar tail; min and max of numbers are exact, so
+// every path gives the same values.
+
+//! mo = min(a0, a1, a2), xo = max(b0, b1, b2), elementwise over n values.
+template<typename WT>
+inline void minMax3Scalar(const WT* a0, const WT* a1, const WT* a2, const WT* b0, const WT* b1, const WT* b2,
+                          WT* mo, WT* xo, int x, int n)
+{
+    for (; x < n; x++)
+    {
+        mo[x] = std::min(std::min(a0[x], a1[x]), a2[x]);
+        xo[x] = std::max(std::max(b0[x], b1[x]), b2[x]);
+    }
+}
+
+inline void minMax3(const float* a0, const float* a1, const float* a2, const float* b0, const float* b1,
+                    const float* b2, float* mo, float* xo, int n)
+{
+    int x = 0;
+#if CV_SIMD
+    for (; x + v_float32::nlanes <= n; x += v_float32::nlanes)
+    {
+        v_store(mo + x, v_min(v_min(vx_load(a0 + x), vx_load(a1 + x)), vx_load(a2 + x)));
+        v_store(xo + x, v_max(v_max(vx_load(b0 + x), vx_load(b1 + x)), vx_load(b2 + x)));
+    }
+#endif
+    minMax3Scalar(a0, a1, a2, b0, b1, b2, mo, xo, x, n);
+}
+
+inline void minMax3(const double* a0, const double* a1, const double* a2, const double* b0, const double* b1,
+                    const double* b2, double* mo, double* xo, int n)
+{
+    int x = 0;
+#if CV_SIMD_64F
+    for (; x + v_float64::nlanes <= n; x += v_float64::nlanes)
+    {
+        v_store(mo + x, v_min(v_min(vx_load(a0 + x), vx_load(a1 + x)), vx_load(a2 + x)));
+        v_store(xo + x, v_max(v_max(vx_load(b0 + x), vx_load(b1 + x)), vx_load(b2 + x)));
+    }
+#endif
+    minMax3Scalar(a0, a1, a2, b0, b1, b2, mo, xo, x, n);
+}
 
 // out = min/max of in at offsets {-d, 0, +d} along the outer axis a (a < D - 2), offsets outside
 // the signal ignored (a missing offset stands in for the sample itself).
@@ -36,11 +81,7 @@ void outerAxisPass(const Layout& L, int a, int d, const WT* mnIn, const WT* mxIn
             const ptrdiff_t up = coords[a] - d >= 0 ? -o : 0, down = coords[a] + d < L.size[a] ? o : 0;
             const WT* mi = mnIn + st; const WT* ma = mxIn + st;
             WT* mo = mnOut + st; WT* xo = mxOut + st;
-            for (int x = 0; x < W; x++)
-            {
-                mo[x] = std::min(std::min(mi[x + up], mi[x]), mi[x + down]);
-                xo[x] = std::max(std::max(ma[x + up], ma[x]), ma[x + down]);
-            }
+            minMax3(mi + up, mi, mi + down, ma + up, ma, ma + down, mo, xo, W);
         }
     });
 }
@@ -70,11 +111,7 @@ bool lastAxesPass(const Layout& L, int d, const WT* mnIn, const WT* mxIn, WT* mn
             }
             const WT* mi = mnIn + st; const WT* ma = mxIn + st;
             WT* cm = colMin.data(); WT* cx = colMax.data();
-            for (int x = 0; x < W; x++)
-            {
-                cm[x] = std::min(std::min(mi[x + up], mi[x]), mi[x + down]);
-                cx[x] = std::max(std::max(ma[x + up], ma[x]), ma[x + down]);
-            }
+            minMax3(mi + up, mi, mi + down, ma + up, ma, ma + down, cm, cx, W);
             WT* mo = mnOut + st; WT* xo = mxOut + st;
             const int e0 = std::min(d, W), e1 = std::max(e0, W - d);
             for (int x = 0; x < e0; x++)
@@ -83,11 +120,7 @@ bool lastAxesPass(const Layout& L, int d, const WT* mnIn, const WT* mxIn, WT* mn
                 mo[x] = std::min(cm[x], cm[r]);
                 xo[x] = std::max(cx[x], cx[r]);
             }
-            for (int x = e0; x < e1; x++)
-            {
-                mo[x] = std::min(std::min(cm[x - d], cm[x]), cm[x + d]);
-                xo[x] = std::max(std::max(cx[x - d], cx[x]), cx[x + d]);
-            }
+            minMax3(cm + e0 - d, cm + e0, cm + e0 + d, cx + e0 - d, cx + e0, cx + e0 + d, mo + e0, xo + e0, e1 - e0);
             for (int x = e1; x < W; x++)
             {
                 const int l = x - d >= 0 ? x - d : x;
@@ -175,6 +208,48 @@ void minMaxLevelField(const Layout& L, const Field<WT>& field, const Field<WT>& 
                        });
 }
 
+// Eq. 10 with "<=", per component, at one level for one line: a sample that passed level - 1
+// (b >= level) and whose square leaves g +- R now has b = level - 1. Returns whether any sample
+// passed the level.
+template<typename WT>
+inline bool testLevelScalar(WT* b, const WT* g, const WT* mn, const WT* mx, WT R, int level, int x, int W)
+{
+    bool any = false;
+    for (; x < W; x++)
+    {
+        const bool tested = b[x] >= (WT)level;
+        const bool fail = mx[x] > g[x] + R || mn[x] < g[x] - R;
+        b[x] = tested && fail ? (WT)(level - 1) : b[x];
+        any |= tested && !fail;
+    }
+    return any;
+}
+
+inline bool testLevel(double* b, const double* g, const double* mn, const double* mx, double R, int level, int W)
+{
+    return testLevelScalar(b, g, mn, mx, R, level, 0, W);
+}
+
+inline bool testLevel(float* b, const float* g, const float* mn, const float* mx, float R, int level, int W)
+{
+    int x = 0;
+    bool any = false;
+#if CV_SIMD
+    const v_float32 vl = vx_setall_f32((float)level), vlow = vx_setall_f32((float)(level - 1)), vR = vx_setall_f32(R);
+    v_float32 passed = vx_setzero_f32();
+    for (; x + v_float32::nlanes <= W; x += v_float32::nlanes)
+    {
+        const v_float32 bv = vx_load(b + x), gv = vx_load(g + x);
+        const v_float32 tested = bv >= vl;
+        const v_float32 fail = (vx_load(mx + x) > gv + vR) | (vx_load(mn + x) < gv - vR);
+        v_store(b + x, v_select(tested & fail, vlow, bv));
+        passed = passed | (tested & ~fail);
+    }
+    any = v_check_any(passed);
+#endif
+    return testLevelScalar(b, g, mn, mx, R, level, x, W) || any;
+}
+
 template<typename WT>
 void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>& valid, double threshold,
                       int windowRadius, int maxLevel, Field<WT>& radius)
@@ -185,7 +260,7 @@ void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>&
     const int top = std::min(maxLevel, stages::stackTopLevel(windowRadius));
     const WT* v = valid.empty() ? nullptr : valid.data;
     const WT R = (WT)threshold;
-    std::vector<uchar> best(n, (uchar)std::max(top, 0));
+    std::vector<WT> best(n, (WT)std::max(top, 0));   // a level, in WT for the vector compares
     AutoBuffer<WT> buffers(top > 0 ? 4 * n : 1);
     for (int k = 0; k < gtheta.components && top > 0; k++)
     {
@@ -193,19 +268,8 @@ void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>&
         buildStack<WT>(L, G, v, top, windowRadius, buffers.data(), [&](int level, size_t line, const WT* mn, const WT* mx) {
             if (level == 0)
                 return true;
-            uchar* b = best.data() + line * W;
-            const WT* g = G + line * W;
-            bool any = false;
-            for (int x = 0; x < W; x++)
-            {
-                // Eq. 10 with "<=", per component; only samples that passed level - 1 are tested.
-                const bool tested = b[x] >= level;
-                const bool fail = mx[x] > g[x] + R || mn[x] < g[x] - R;
-                b[x] = tested && fail ? (uchar)(level - 1) : b[x];
-                any |= tested && !fail;
-            }
             // When no sample passed this level, none can pass a higher one.
-            return any;
+            return testLevel(best.data() + line * W, G + line * W, mn, mx, R, level, W);
         });
     }
     WT levelRadius[256];
@@ -214,7 +278,7 @@ void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>&
     radius.create(1, n);
     parallel_for_(Range(0, (int)L.lines()), [&](const Range& range) {
         for (size_t i = (size_t)range.start * W; i < (size_t)range.end * W; i++)
-            radius.data[i] = (v && v[i] == 0) ? (WT)-1 : levelRadius[best[i]];
+            radius.data[i] = (v && v[i] == 0) ? (WT)-1 : levelRadius[(int)best[i]];
     });
 }
 
