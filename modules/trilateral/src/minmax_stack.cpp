@@ -208,48 +208,6 @@ void minMaxLevelField(const Layout& L, const Field<WT>& field, const Field<WT>& 
                        });
 }
 
-// Eq. 10 with "<=", per component, at one level for one line: a sample that passed level - 1
-// (b >= level) and whose square leaves g +- R now has b = level - 1. Returns whether any sample
-// passed the level.
-template<typename WT>
-inline bool testLevelScalar(WT* b, const WT* g, const WT* mn, const WT* mx, WT R, int level, int x, int W)
-{
-    bool any = false;
-    for (; x < W; x++)
-    {
-        const bool tested = b[x] >= (WT)level;
-        const bool fail = mx[x] > g[x] + R || mn[x] < g[x] - R;
-        b[x] = tested && fail ? (WT)(level - 1) : b[x];
-        any |= tested && !fail;
-    }
-    return any;
-}
-
-inline bool testLevel(double* b, const double* g, const double* mn, const double* mx, double R, int level, int W)
-{
-    return testLevelScalar(b, g, mn, mx, R, level, 0, W);
-}
-
-inline bool testLevel(float* b, const float* g, const float* mn, const float* mx, float R, int level, int W)
-{
-    int x = 0;
-    bool any = false;
-#if CV_SIMD
-    const v_float32 vl = vx_setall_f32((float)level), vlow = vx_setall_f32((float)(level - 1)), vR = vx_setall_f32(R);
-    v_float32 passed = vx_setzero_f32();
-    for (; x + v_float32::nlanes <= W; x += v_float32::nlanes)
-    {
-        const v_float32 bv = vx_load(b + x), gv = vx_load(g + x);
-        const v_float32 tested = bv >= vl;
-        const v_float32 fail = (vx_load(mx + x) > gv + vR) | (vx_load(mn + x) < gv - vR);
-        v_store(b + x, v_select(tested & fail, vlow, bv));
-        passed = passed | (tested & ~fail);
-    }
-    any = v_check_any(passed);
-#endif
-    return testLevelScalar(b, g, mn, mx, R, level, x, W) || any;
-}
-
 template<typename WT>
 void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>& valid, double threshold,
                       int windowRadius, int maxLevel, Field<WT>& radius)
@@ -260,7 +218,7 @@ void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>&
     const int top = std::min(maxLevel, stages::stackTopLevel(windowRadius));
     const WT* v = valid.empty() ? nullptr : valid.data;
     const WT R = (WT)threshold;
-    std::vector<WT> best(n, (WT)std::max(top, 0));   // a level, in WT for the vector compares
+    std::vector<uchar> best(n, (uchar)std::max(top, 0));
     AutoBuffer<WT> buffers(top > 0 ? 4 * n : 1);
     for (int k = 0; k < gtheta.components && top > 0; k++)
     {
@@ -268,8 +226,19 @@ void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>&
         buildStack<WT>(L, G, v, top, windowRadius, buffers.data(), [&](int level, size_t line, const WT* mn, const WT* mx) {
             if (level == 0)
                 return true;
+            uchar* b = best.data() + line * W;
+            const WT* g = G + line * W;
+            bool any = false;
+            for (int x = 0; x < W; x++)
+            {
+                // Eq. 10 with "<=", per component; only samples that passed level - 1 are tested.
+                const bool tested = b[x] >= level;
+                const bool fail = mx[x] > g[x] + R || mn[x] < g[x] - R;
+                b[x] = tested && fail ? (uchar)(level - 1) : b[x];
+                any |= tested && !fail;
+            }
             // When no sample passed this level, none can pass a higher one.
-            return testLevel(best.data() + line * W, G + line * W, mn, mx, R, level, W);
+            return any;
         });
     }
     WT levelRadius[256];
@@ -278,7 +247,7 @@ void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>&
     radius.create(1, n);
     parallel_for_(Range(0, (int)L.lines()), [&](const Range& range) {
         for (size_t i = (size_t)range.start * W; i < (size_t)range.end * W; i++)
-            radius.data[i] = (v && v[i] == 0) ? (WT)-1 : levelRadius[(int)best[i]];
+            radius.data[i] = (v && v[i] == 0) ? (WT)-1 : levelRadius[best[i]];
     });
 }
 
