@@ -125,15 +125,27 @@ void noiseResiduals(const Topology& t, const std::vector<Vec3d>& X, const std::v
         }
 }
 
-double positionNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
-                     const std::vector<double>& edge)
+namespace {
+
+//! A Gaussian's deviation from the absolute residuals of the vertices that have one (>= 0; the
+//! others hold -1): 1.4826 times their median.
+double deviationOfResiduals(const std::vector<double>& r)
 {
-    std::vector<double> along, across, d;
-    noiseResiduals(t, X, N, edge, along, across);
-    for (double x : along)
+    std::vector<double> d;
+    for (double x : r)
         if (x >= 0)
             d.push_back(x);
     return 1.4826 * median(d);
+}
+
+} // namespace
+
+double positionNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
+                     const std::vector<double>& edge)
+{
+    std::vector<double> along, across;
+    noiseResiduals(t, X, N, edge, along, across);
+    return deviationOfResiduals(along);
 }
 
 double coarseScaleNoise(const Topology& t, const std::vector<Vec3d>& X, const std::vector<Vec3d>& N,
@@ -248,11 +260,7 @@ double coarseScaleNoise(const Topology& t, const std::vector<Vec3d>& X, const st
                 d[i] = std::abs(P[v].dot(N[v])) / (std::sqrt(g2) * edge[v]);
         }
     }, stripesFor((int)chosen.size()));
-    std::vector<double> ok;
-    for (double x : d)
-        if (x >= 0)
-            ok.push_back(x);
-    return 1.4826 * median(ok);
+    return deviationOfResiduals(d);
 }
 
 double whiteNoise(double fine, double coarse)
