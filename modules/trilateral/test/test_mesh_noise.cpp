@@ -101,6 +101,25 @@ TEST(TrilateralMeshNoise, parameters_follow_the_noise)
     EXPECT_EQ(pl.iterations, 4);
 }
 
+/** The default pipeline on a clean mesh and on its noisy versions (each kind, levels 0.05 and 0.1,
+seeds from `seed`): the clean mesh comes back within 1 degree and 0.05 mean edges of itself, and no
+output is worse than its input. */
+void expectNeverWorse(const Mesh& clean, int seed)
+{
+    Mesh out{Mat(), clean.F};
+    trilateralMeshFilter(clean.V, clean.F, out.V);
+    EXPECT_LT(meanNormalError(out, clean), 1.0);
+    EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
+    for (NoiseKind kind : {NOISE_ALONG_NORMALS, NOISE_RANDOM_DIRECTIONS, NOISE_IMPULSIVE})
+    for (double level : {0.05, 0.1})
+    {
+        SCOPED_TRACE(cv::format("noise kind %d, level %g", (int)kind, level));
+        const Mesh noisy = addNoise(clean, kind, level, seed + kind);
+        trilateralMeshFilter(noisy.V, noisy.F, out.V);
+        expectNoWorse(meanNormalError(out, clean), meanNormalError(noisy, clean), kind);
+    }
+}
+
 // Light noise gets light smoothing with the default pipeline: the result is no worse than the
 // input, and filtering the clean mesh changes it by a fraction of a degree. (The paper's closed
 // form, with no anchor to the input, blunts the cube's edges even without noise; see
@@ -112,19 +131,7 @@ TEST(TrilateralMeshNoise, never_worse_than_the_input_on_procedural_meshes)
     for (const auto& c : meshes)
     {
         SCOPED_TRACE(c.first);
-        const Mesh& clean = c.second;
-        Mesh out{Mat(), clean.F};
-        trilateralMeshFilter(clean.V, clean.F, out.V);
-        EXPECT_LT(meanNormalError(out, clean), 1.0);
-        EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
-        for (NoiseKind kind : {NOISE_ALONG_NORMALS, NOISE_RANDOM_DIRECTIONS, NOISE_IMPULSIVE})
-        for (double level : {0.05, 0.1})
-        {
-            SCOPED_TRACE(cv::format("noise kind %d, level %g", (int)kind, level));
-            const Mesh noisy = addNoise(clean, kind, level, 17 + kind);
-            trilateralMeshFilter(noisy.V, noisy.F, out.V);
-            expectNoWorse(meanNormalError(out, clean), meanNormalError(noisy, clean), kind);
-        }
+        expectNeverWorse(c.second, 17);
     }
 }
 
@@ -145,18 +152,7 @@ TEST(TrilateralMeshNoise, never_worse_than_the_input_on_the_evaluation_meshes)
         if (clean.V.empty())
             continue;
         tested++;
-        Mesh out{Mat(), clean.F};
-        trilateralMeshFilter(clean.V, clean.F, out.V);
-        EXPECT_LT(meanNormalError(out, clean), 1.0);
-        EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
-        for (NoiseKind kind : {NOISE_ALONG_NORMALS, NOISE_RANDOM_DIRECTIONS, NOISE_IMPULSIVE})
-        for (double level : {0.05, 0.1})
-        {
-            SCOPED_TRACE(cv::format("noise kind %d, level %g", (int)kind, level));
-            const Mesh noisy = addNoise(clean, kind, level, 29 + kind);
-            trilateralMeshFilter(noisy.V, noisy.F, out.V);
-            expectNoWorse(meanNormalError(out, clean), meanNormalError(noisy, clean), kind);
-        }
+        expectNeverWorse(clean, 29);
     }
     if (tested == 0)
         GTEST_SKIP() << "no clean mesh in " << dir << "/data/mesh";
