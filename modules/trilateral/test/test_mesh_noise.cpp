@@ -101,6 +101,25 @@ TEST(TrilateralMeshNoise, parameters_follow_the_noise)
     EXPECT_EQ(pl.iterations, 4);
 }
 
+/** The default pipeline on a clean mesh and on its noisy versions (each kind, levels 0.05 and 0.1,
+seeds from `seed`): the clean mesh comes back within 1 degree and 0.05 mean edges of itself, and no
+output is worse than its input. */
+void expectNeverWorse(const Mesh& clean, int seed)
+{
+    Mesh out{Mat(), clean.F};
+    trilateralMeshFilter(clean.V, clean.F, out.V);
+    EXPECT_LT(meanNormalError(out, clean), 1.0);
+    EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
+    for (NoiseKind kind : {NOISE_ALONG_NORMALS, NOISE_RANDOM_DIRECTIONS, NOISE_IMPULSIVE})
+    for (double level : {0.05, 0.1})
+    {
+        SCOPED_TRACE(cv::format("noise kind %d, level %g", (int)kind, level));
+        const Mesh noisy = addNoise(clean, kind, level, seed + kind);
+        trilateralMeshFilter(noisy.V, noisy.F, out.V);
+        expectNoWorse(meanNormalError(out, clean), meanNormalError(noisy, clean), kind);
+    }
+}
+
 // Light noise gets light smoothing with the default pipeline: the result is no worse than the
 // input, and filtering the clean mesh changes it by a fraction of a degree. (The paper's closed
 // form, with no anchor to the input, blunts the cube's edges even without noise; see
@@ -112,19 +131,7 @@ TEST(TrilateralMeshNoise, never_worse_than_the_input_on_procedural_meshes)
     for (const auto& c : meshes)
     {
         SCOPED_TRACE(c.first);
-        const Mesh& clean = c.second;
-        Mesh out{Mat(), clean.F};
-        trilateralMeshFilter(clean.V, clean.F, out.V);
-        EXPECT_LT(meanNormalError(out, clean), 1.0);
-        EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
-        for (NoiseKind kind : {NOISE_ALONG_NORMALS, NOISE_RANDOM_DIRECTIONS, NOISE_IMPULSIVE})
-        for (double level : {0.05, 0.1})
-        {
-            SCOPED_TRACE(cv::format("noise kind %d, level %g", (int)kind, level));
-            const Mesh noisy = addNoise(clean, kind, level, 17 + kind);
-            trilateralMeshFilter(noisy.V, noisy.F, out.V);
-            expectNoWorse(meanNormalError(out, clean), meanNormalError(noisy, clean), kind);
-        }
+        expectNeverWorse(c.second, 17);
     }
 }
 
@@ -145,21 +152,40 @@ TEST(TrilateralMeshNoise, never_worse_than_the_input_on_the_evaluation_meshes)
         if (clean.V.empty())
             continue;
         tested++;
-        Mesh out{Mat(), clean.F};
-        trilateralMeshFilter(clean.V, clean.F, out.V);
-        EXPECT_LT(meanNormalError(out, clean), 1.0);
-        EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
-        for (NoiseKind kind : {NOISE_ALONG_NORMALS, NOISE_RANDOM_DIRECTIONS, NOISE_IMPULSIVE})
-        for (double level : {0.05, 0.1})
-        {
-            SCOPED_TRACE(cv::format("noise kind %d, level %g", (int)kind, level));
-            const Mesh noisy = addNoise(clean, kind, level, 29 + kind);
-            trilateralMeshFilter(noisy.V, noisy.F, out.V);
-            expectNoWorse(meanNormalError(out, clean), meanNormalError(noisy, clean), kind);
-        }
+        expectNeverWorse(clean, 29);
     }
     if (tested == 0)
         GTEST_SKIP() << "no clean mesh in " << dir << "/data/mesh";
+}
+
+// A coarse mesh whose features lie at the scale of its edges (the decimated knight of the
+// evaluation, 1000 faces, of the half the constants were chosen on) reads as rough at the finest
+// scale as noise of 0.16 edge lengths, but much rougher at the coarse scale, which independent
+// noise does not: the estimate reads it as clean, so no pass runs, and still follows real noise.
+TEST(TrilateralMeshNoise, a_coarse_mesh_is_not_taken_for_noise)
+{
+    const std::string dir = sharedDataDir();
+    if (dir.empty())
+        GTEST_SKIP() << "evaluation data not found (TRILATERAL_SHARED_DIR)";
+    const Mesh clean = readMeshFile(dir + "/data/mesh/clean/libigl_decimated-knight.off");
+    if (clean.V.empty())
+        GTEST_SKIP() << "no decimated knight in " << dir << "/data/mesh/clean";
+    EXPECT_LT(stages::estimateMeshNoise(clean.V, clean.F), 0.04);
+    Ptr<TrilateralMeshFilter> f = createTrilateralMeshFilter();
+    Mesh out{Mat(), clean.F};
+    f->filter(clean.V, clean.F, out.V);
+    EXPECT_EQ(f->getStatistics().passes, 0);
+    EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
+    // Light noise reads light (below the tessellation's own level: no pass either); heavier noise
+    // is recovered within a quarter.
+    const Mesh light = addNoise(clean, NOISE_ALONG_NORMALS, 0.05, 41);
+    EXPECT_LT(stages::estimateMeshNoise(light.V, light.F), 0.05);
+    for (double level : {0.2, 0.5})
+    {
+        SCOPED_TRACE(level);
+        const Mesh noisy = addNoise(clean, NOISE_ALONG_NORMALS, level, 43);
+        EXPECT_NEAR(stages::estimateMeshNoise(noisy.V, noisy.F), level, 0.25 * level);
+    }
 }
 
 // Impulses (a few vertices displaced alone along their normal) are taken back onto the surface of
