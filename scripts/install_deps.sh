@@ -23,6 +23,11 @@ packages=(
     # the sanitized suite and the fuzz targets (scripts/run_sanitized.sh): clang, its ASan, UBSan
     # and libFuzzer runtimes (libclang-rt-14-dev), and llvm-symbolizer for readable reports
     clang-14 libclang-rt-14-dev llvm-14
+    # the OpenCL path's test on a CPU device: the ICD loader, PoCL's CPU driver, and clinfo to
+    # list the devices
+    ocl-icd-libopencl1 pocl-opencl-icd clinfo
+    # the plots of doc/fast_mode.md (scripts/plot_speed.py)
+    python3-matplotlib
 )
 
 if [ "$(id -u)" -eq 0 ]; then

@@ -30,6 +30,16 @@ void smoothGradientRow(const GradientRowArgs<double>& a)
     CV_CPU_DISPATCH(smoothGradientRow, (a), CV_CPU_DISPATCH_MODES_ALL);
 }
 
+void accumulateCellsRow(const CellRowArgs<float>& a)
+{
+    CV_CPU_DISPATCH(accumulateCellsRow, (a), CV_CPU_DISPATCH_MODES_ALL);
+}
+
+void accumulateCellsRow(const CellRowArgs<double>& a)
+{
+    CV_CPU_DISPATCH(accumulateCellsRow, (a), CV_CPU_DISPATCH_MODES_ALL);
+}
+
 void smoothGradientPairRow(const GradientPairArgs<float>& a)
 {
     CV_CPU_DISPATCH(smoothGradientPairRow, (a), CV_CPU_DISPATCH_MODES_ALL);

@@ -5,11 +5,12 @@
 #ifndef OPENCV_TRILATERAL_KERNELS_HPP
 #define OPENCV_TRILATERAL_KERNELS_HPP
 
-// The arguments of the tap loops of the two weighted-average stages, and the functions that run
-// them on the best instruction set of the CPU. The loops (kernels.simd.hpp) are compiled once per
-// instruction set and chosen per call by kernels.dispatch.cpp with OpenCV's CV_CPU_DISPATCH, so
-// OPENCV_CPU_DISABLE and cv::setUseOptimized() select them as they select OpenCV's own code. This
-// header is included by every one of those translation units: plain data only.
+// The arguments of the tap loops of the two weighted-average stages (and of the fast mode's
+// gradient smoothing), and the functions that run them on the best instruction set of the CPU.
+// The loops (kernels.simd.hpp) are compiled once per instruction set and chosen per call by
+// kernels.dispatch.cpp with OpenCV's CV_CPU_DISPATCH, so OPENCV_CPU_DISABLE and
+// cv::setUseOptimized() select them as they select OpenCV's own code. This header is included by
+// every one of those translation units: plain data only.
 
 #include <cstddef>
 
@@ -86,8 +87,33 @@ struct DetailRowArgs
     WT rangeScale;
 };
 
+/** One chunk [x0, x1) of one line of the fast mode's gradient smoothing (fast_filter.cpp): the
+terms of the cells of one ring added to the running sums. A cell's tap reads mu, the cells' mean
+gradient (the gradient itself for a point cell), and with moments m2, the mean squared norm over
+the cell's box; S^2 = sigmaGradient^2 C. Without moments the term is Eq. 4's, w = c exp(-|mu -
+g|^2 / (2 S^2)); with moments it is the expectation over the box's gradients as an isotropic
+Gaussian N(mu, tau^2), tau^2 = max(m2 - |mu|^2, 0) / K: w = c f^(K/2) exp(-|mu - g|^2 / (2 (S^2 +
+tau^2))), f = S^2 / (S^2 + tau^2), weighted gradient w (f mu + (1 - f) g). Every weight is further
+multiplied by the tap's `valid` value (the share of the box inside the signal, or 0/1). */
+template<typename WT>
+struct CellRowArgs
+{
+    const WT* grad;            //!< K planes: the gradient (the centre of every term)
+    const WT* field;           //!< K planes: the cells' mean gradients (or the gradient)
+    const WT* m2;              //!< one plane: the boxes' mean squared norm; nullptr for point cells
+    const WT* valid;           //!< one plane read at the tap: box share or 0/1; nullptr: all 1
+    WT* sums;                  //!< K + 1 planes: the sum of weights, then the weighted gradients
+    size_t total;
+    ptrdiff_t lineStart;
+    int K, width, x0, x1;
+    TapRow<WT> taps;           //!< the ring's taps inside the signal along the outer axes (delta, dx, logWeight)
+    WT S2;                     //!< sigmaGradient^2 C
+};
+
 void smoothGradientRow(const GradientRowArgs<float>& a);
 void smoothGradientRow(const GradientRowArgs<double>& a);
+void accumulateCellsRow(const CellRowArgs<float>& a);
+void accumulateCellsRow(const CellRowArgs<double>& a);
 void smoothGradientPairRow(const GradientPairArgs<float>& a);
 void smoothGradientPairRow(const GradientPairArgs<double>& a);
 void filterDetailRow(const DetailRowArgs<float>& a);

@@ -2,12 +2,12 @@
 // It is subject to the license terms in the LICENSE file found in the top-level directory
 // of this distribution and at http://opencv.org/license.html.
 
-// The tap loops of the gradient smoothing (Eqs. 4-5) and of the detail filter (Eqs. 6-9), written
-// once with OpenCV's universal intrinsics and compiled for every instruction set the build
-// dispatches to (kernels.dispatch.cpp). All of them run on one loop skeleton: register blocks of
-// one vector of samples with the taps inside; in a block whose taps leave the line, those taps are
-// loaded lane by lane and the lanes outside get weight 0, so that every sample goes through the
-// same operations wherever it lies in its line.
+// The tap loops of the gradient smoothing (Eqs. 4-5, and the fast mode's over cells) and of the
+// detail filter (Eqs. 6-9), written once with OpenCV's universal intrinsics and compiled for every
+// instruction set the build dispatches to (kernels.dispatch.cpp). All of them run on one loop
+// skeleton: register blocks of one vector of samples with the taps inside; in a block whose taps
+// leave the line, those taps are loaded lane by lane and the lanes outside get weight 0, so that
+// every sample goes through the same operations wherever it lies in its line.
 
 #include "opencv2/core/hal/intrin.hpp"
 #include "kernels.hpp"
@@ -26,6 +26,8 @@ CV_CPU_OPTIMIZATION_NAMESPACE_BEGIN
 
 void smoothGradientRow(const GradientRowArgs<float>& a);
 void smoothGradientRow(const GradientRowArgs<double>& a);
+void accumulateCellsRow(const CellRowArgs<float>& a);
+void accumulateCellsRow(const CellRowArgs<double>& a);
 void smoothGradientPairRow(const GradientPairArgs<float>& a);
 void smoothGradientPairRow(const GradientPairArgs<double>& a);
 void filterDetailRow(const DetailRowArgs<float>& a);
@@ -73,6 +75,8 @@ struct ScalarOps
     static inline V zero() { return 0; }
     static inline V fma(V a, V b, V c) { return a * b + c; }
     static inline V selectGE(V a, V b, V x) { return a >= b ? x : (T)0; }
+    static inline V max(V a, V b) { return a > b ? a : b; }
+    static inline V sqrt(V a) { return std::sqrt(a); }
     static inline V exp2(V y);
 };
 
@@ -120,6 +124,8 @@ struct VecOps32
     static inline V zero() { return vx_setzero_f32(); }
     static inline V fma(const V& a, const V& b, const V& c) { return v_fma(a, b, c); }
     static inline V selectGE(const V& a, const V& b, const V& x) { return v_select(a >= b, x, zero()); }
+    static inline V max(const V& a, const V& b) { return v_max(a, b); }
+    static inline V sqrt(const V& a) { return v_sqrt(a); }
     static CV_ALWAYS_INLINE V exp2(V y)
     {
         y = v_max(y, all(-125.0f));
@@ -149,6 +155,8 @@ struct VecOps64
     static inline V zero() { return vx_setzero_f64(); }
     static inline V fma(const V& a, const V& b, const V& c) { return v_fma(a, b, c); }
     static inline V selectGE(const V& a, const V& b, const V& x) { return v_select(a >= b, x, zero()); }
+    static inline V max(const V& a, const V& b) { return v_max(a, b); }
+    static inline V sqrt(const V& a) { return v_sqrt(a); }
     static CV_ALWAYS_INLINE V exp2(V y)
     {
         // Rounding by adding and subtracting 1.5 * 2^52 leaves n in the low bits of the sum.
@@ -381,6 +389,129 @@ void smoothGradientRowT(const GradientRowArgs<typename O::T>& a)
     case 9:  smoothGradientRowK<O, 9>(a); break;
     case 12: smoothGradientRowK<O, 12>(a); break;
     default: smoothGradientRowK<O, 0>(a); break;
+    }
+}
+
+// ---- the fast mode's gradient smoothing: the cells of one ring --------------------------------
+// The terms of CellRowArgs added to the running sums, which a block loads in begin() and stores
+// back in finish(): the rings come one call after another.
+
+template<class O, int KC, bool MOMENTS>
+struct CellStage
+{
+    typedef typename O::T T;
+    typedef typename O::V V;
+    enum { KMAX = KC > 0 ? KC : kMaxComponents };
+
+    const int K, count;
+    const T* grad;
+    const T* field;
+    const T* m2;
+    T* sums;
+    const size_t total;
+    const T* logWeight;
+    const T S2;
+    const V scale;             // -log2(e) / 2 ...
+    const V invS2, invK, vS2;  // ... and the factors of the moments
+    V cen[KMAX], acc[KMAX], sum;
+
+    explicit CellStage(const CellRowArgs<T>& a)
+        : K(KC > 0 ? KC : a.K), count(a.taps.count), grad(a.grad), field(a.field), m2(a.m2), sums(a.sums),
+          total(a.total), logWeight(a.taps.logWeight), S2(a.S2), scale(O::all((T)-0.72134752044448170368)),
+          invS2(O::all((T)1 / a.S2)), invK(O::all((T)1 / (T)(KC > 0 ? KC : a.K))), vS2(O::all(a.S2)) {}
+
+    template<class L>
+    CV_ALWAYS_INLINE void begin(ptrdiff_t base, int, int, const L& ld)
+    {
+        for (int k = 0; k < K; k++)
+        {
+            cen[k] = ld(grad + (size_t)k * total + base);
+            acc[k] = ld(sums + (size_t)(k + 1) * total + base);
+        }
+        sum = ld(sums + base);
+    }
+    inline int tapEnd() const { return count; }
+    inline int selectFrom() const { return count; }
+
+    template<bool SELECT, bool KEEP, class L>
+    CV_ALWAYS_INLINE void tap(int t, ptrdiff_t off, const L& ld, const V& keep)
+    {
+        V d2 = O::zero(), mm = O::zero();
+        for (int k = 0; k < K; k++)
+        {
+            const V mu = ld(field + (size_t)k * total + off);
+            const V e = mu - cen[k];
+            d2 = O::fma(e, e, d2);
+            if (MOMENTS)
+                mm = O::fma(mu, mu, mm);
+        }
+        V w;
+        if (MOMENTS)
+        {
+            const V tau2 = O::max(ld(m2 + off) - mm, O::zero()) * invK;
+            const V inv = O::all((T)1) / (vS2 + tau2);
+            const V f = vS2 * inv;
+            V pw = O::all((T)1);
+            for (int k = 1; k < K; k += 2)
+                pw = pw * f;
+            if (K % 2)
+                pw = pw * O::sqrt(f);
+            w = pw * O::exp2(O::fma(d2 * inv, scale, O::all(logWeight[t])));
+            if (KEEP)
+                w = w * keep;
+            sum = sum + w;
+            // w (f mu + (1 - f) g) = w g + w f (mu - g)
+            const V wf = w * f;
+            for (int k = 0; k < K; k++)
+                acc[k] = O::fma(wf, ld(field + (size_t)k * total + off) - cen[k], O::fma(w, cen[k], acc[k]));
+        }
+        else
+        {
+            w = O::exp2(O::fma(d2 * invS2, scale, O::all(logWeight[t])));
+            if (KEEP)
+                w = w * keep;
+            sum = sum + w;
+            for (int k = 0; k < K; k++)
+                acc[k] = O::fma(w, ld(field + (size_t)k * total + off), acc[k]);
+        }
+    }
+
+    CV_ALWAYS_INLINE void finish(ptrdiff_t base, int m)
+    {
+        storeLanes<O>(sums + base, sum, m);
+        for (int k = 0; k < K; k++)
+            storeLanes<O>(sums + (size_t)(k + 1) * total + base, acc[k], m);
+    }
+};
+
+template<class O, int KC>
+void accumulateCellsRowK(const CellRowArgs<typename O::T>& a)
+{
+    if (a.m2)
+    {
+        if (a.valid)
+            runChunk<O, CellStage<O, KC, true>, true>(a);
+        else
+            runChunk<O, CellStage<O, KC, true>, false>(a);
+    }
+    else if (a.valid)
+        runChunk<O, CellStage<O, KC, false>, true>(a);
+    else
+        runChunk<O, CellStage<O, KC, false>, false>(a);
+}
+
+template<class O>
+void accumulateCellsRowT(const CellRowArgs<typename O::T>& a)
+{
+    switch (a.K)
+    {
+    case 1:  accumulateCellsRowK<O, 1>(a); break;
+    case 2:  accumulateCellsRowK<O, 2>(a); break;
+    case 3:  accumulateCellsRowK<O, 3>(a); break;
+    case 4:  accumulateCellsRowK<O, 4>(a); break;
+    case 6:  accumulateCellsRowK<O, 6>(a); break;
+    case 8:  accumulateCellsRowK<O, 8>(a); break;
+    default: accumulateCellsRowK<O, 0>(a); break;
     }
 }
 
@@ -632,6 +763,8 @@ void filterDetailRowT(const DetailRowArgs<typename O::T>& a)
 
 void smoothGradientRow(const GradientRowArgs<float>& a) { smoothGradientRowT<Ops32>(a); }
 void smoothGradientRow(const GradientRowArgs<double>& a) { smoothGradientRowT<Ops64>(a); }
+void accumulateCellsRow(const CellRowArgs<float>& a) { accumulateCellsRowT<Ops32>(a); }
+void accumulateCellsRow(const CellRowArgs<double>& a) { accumulateCellsRowT<Ops64>(a); }
 void smoothGradientPairRow(const GradientPairArgs<float>& a) { smoothGradientPairRowT<Ops32>(a); }
 void smoothGradientPairRow(const GradientPairArgs<double>& a) { smoothGradientPairRowT<Ops64>(a); }
 void filterDetailRow(const DetailRowArgs<float>& a) { filterDetailRowT<Ops32>(a); }

@@ -35,6 +35,11 @@ void checkTuning(int tuning)
              "tuning must be TRILATERAL_TUNING_PAPER or TRILATERAL_TUNING_NOISE_AWARE");
 }
 
+void checkTileSize(int tileSize)
+{
+    CV_CheckGE(tileSize, 0, "tileSize must be >= 0 (0: no tiling)");
+}
+
 TrilateralParams deriveParamsFromStats(int dims, double sigmaSpace, double beta, int tuning,
                                        double gradientSpread, double noiseSigma, int windowRadius,
                                        const TrilateralParams& overrides)

@@ -132,8 +132,8 @@ Mat caseSignal(const PathCase& c, int i)
     return c.holes ? withHoles(src) : src;
 }
 
-/** The results of this process's kernels on every case: the whole filter and its regions, and the
-two stages on their own: the gradient smoothing of the signal's gradient, and the detail filter
+/** The results of this process's kernels on every case: the whole filter and its regions, the
+fast mode's filter, and the two stages on their own: the gradient smoothing of the signal's gradient, and the detail filter
 with that gradient as the tilted plane and the regions it gives. */
 std::vector<std::pair<std::string, Mat> > pathResults()
 {
@@ -151,6 +151,15 @@ std::vector<std::pair<std::string, Mat> > pathResults()
         f->getRegionRadius(regions);
         out.push_back({key + "_filter", dst});
         out.push_back({key + "_regions", regions});
+        // The fast mode: its gradient smoothing over cells (accumulateCellsRow), and the detail
+        // kernel on its window.
+        f->setFast(true);
+        Mat fastDst, fastRegions;
+        f->filter(src, fastDst);
+        f->getRegionRadius(fastRegions);
+        f->setFast(false);
+        out.push_back({key + "_fast", fastDst});
+        out.push_back({key + "_fastRegions", fastRegions});
 
         const StageInputs in = stageInputs(src);
         const TrilateralParams P = f->getUsedParams();
@@ -294,17 +303,25 @@ TEST(Trilateral_KernelPaths, agree)
                 return m;
             };
 
-            const Mat ra = read(ref, "regions"), rb = read(results[p], "regions");
-            ASSERT_EQ(ra.total(), rb.total());
-            Mat sameRegion = ra == rb;
-            regionMismatches += (int)(ra.total() - (size_t)countNonZero(flat(sameRegion)));
-            regionSamples += ra.total();
+            Mat sameRegion[2];
+            const char* regionNames[2] = {"regions", "fastRegions"};
+            for (int r = 0; r < 2; r++)
+            {
+                const Mat ra = read(ref, regionNames[r]), rb = read(results[p], regionNames[r]);
+                ASSERT_EQ(ra.total(), rb.total());
+                sameRegion[r] = ra == rb;
+                regionMismatches += (int)(ra.total() - (size_t)countNonZero(flat(sameRegion[r])));
+                regionSamples += ra.total();
+            }
 
-            struct Output { const char* name; Mat spreadOf; bool integer; };
+            // The whole filters are compared where their regions agree (region: 0 exact, 1 fast).
+            struct Output { const char* name; Mat spreadOf; bool integer; int region; };
+            const bool integer = CV_MAT_DEPTH(c.type) == CV_8U || CV_MAT_DEPTH(c.type) == CV_16U;
             const Output outputs[] = {
-                {"filter", in.src, CV_MAT_DEPTH(c.type) == CV_8U || CV_MAT_DEPTH(c.type) == CV_16U},
-                {"smoothGradient", in.grad, false},
-                {"filterDetail", in.src, false}};
+                {"filter", in.src, integer, 0},
+                {"fast", in.src, integer, 1},
+                {"smoothGradient", in.grad, false, -1},
+                {"filterDetail", in.src, false, -1}};
             for (const Output& o : outputs)
             {
                 const Mat a = read(ref, o.name), b = read(results[p], o.name);
@@ -319,7 +336,7 @@ TEST(Trilateral_KernelPaths, agree)
                 const int cn = a.channels();
                 const double* x = a64.ptr<double>();
                 const double* y = b64.ptr<double>();
-                const uchar* same = sameRegion.ptr<uchar>();
+                const uchar* same = o.region >= 0 ? sameRegion[o.region].ptr<uchar>() : nullptr;
                 int bad = 0;
                 double maxDiff = 0;
                 for (size_t j = 0; j < a.total(); j++)
@@ -331,7 +348,7 @@ TEST(Trilateral_KernelPaths, agree)
                             bad += cvIsNaN(u) != cvIsNaN(v);
                             continue;
                         }
-                        if (std::string(o.name) == "filter" && !same[j])
+                        if (same && !same[j])
                             continue;
                         maxDiff = std::max(maxDiff, std::abs(u - v));
                     }
