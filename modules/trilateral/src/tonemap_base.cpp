@@ -76,6 +76,100 @@ double medianGradient(const Layout& L, const Field<float>& grad)
     return quantile(g, 0.5);
 }
 
+
+/** Weighted least-squares line through the profile points k0 .. k1 (position u0 + k, weight and
+weighted value per point): its value at u = 0 and its weighted mean squared residual. */
+void fitLine(const std::vector<Vec2d>& prof, double u0, int k0, int k1, double& value, double& residual)
+{
+    double w = 0, wu = 0, wuu = 0, wl = 0, wlu = 0, wll = 0;
+    int points = 0;
+    for (int k = k0; k <= k1; k++)
+    {
+        const double pw = prof[k][0];
+        if (pw <= 0)
+            continue;
+        points++;
+        const double u = u0 + k, l = prof[k][1] / pw;
+        w += pw;
+        wu += pw * u;
+        wuu += pw * u * u;
+        wl += pw * l;
+        wlu += pw * l * u;
+        wll += pw * l * l;
+    }
+    if (w <= 0)
+    {
+        value = 0;
+        residual = DBL_MAX;
+        return;
+    }
+    const double mu = wu / w, ml = wl / w, suu = wuu - wu * mu, slu = wlu - wu * ml;
+    const double sll = std::max(0.0, wll - wl * ml);
+    const double b = suu > 1e-12 * w ? slu / suu : 0.0;
+    value = ml - b * mu;
+    // Per degree of freedom: a line through three points fits any texture closely.
+    residual = points > 2 ? std::max(0.0, sll - b * slu) / w * points / (points - 2) : DBL_MAX;
+}
+
+/** The value at the centre of a tent's profile along one axis (position u0 + k of point k, the
+centre at 0) from one half of it (with the centre), where the tent straddles a bend: the line of
+that half fits it more than kBendSampleRatio times better than the line of the whole (residuals per
+degree of freedom, plus `floor`), so the tent mean mixes the two sides. Returns the side (-1 before
+the centre, +1 after it) and sets `value`, or returns 0. */
+int oneSidedValue(const std::vector<Vec2d>& prof, double u0, double floor, float& value)
+{
+    value = 0.f;
+    const int n = (int)prof.size();
+    if (n < 3)
+        return 0;
+    const int c0 = (int)std::floor(-u0), c1 = (int)std::ceil(-u0);   // the centre's points
+    double vAll, eAll, vL, eL, vR, eR;
+    fitLine(prof, u0, 0, n - 1, vAll, eAll);
+    fitLine(prof, u0, 0, c1, vL, eL);
+    fitLine(prof, u0, c0, n - 1, vR, eR);
+    if (!(eAll > kBendSampleRatio * std::min(eL, eR) + floor))
+        return 0;
+    value = (float)(eL < eR ? vL : vR);
+    return eL < eR ? -1 : 1;
+}
+
+/** The samples of the cells at a bend: a cell's one-sided value (oneSidedValue, per axis: value,
+side, value, side) replaces its tent mean where it is closer than the tent mean to the line through
+the two tent means beyond it on that side. Beside a bend that line continues the side's plateau or
+ramp; texture that a half-profile happens to follow is smoothed out of the tent means around it. */
+Mat correctBendSamples(const Mat& tent, const Mat& oneSided)
+{
+    const int w = tent.cols, h = tent.rows;
+    Mat out = tent.clone();
+    for (int i = 0; i < h; i++)
+        for (int j = 0; j < w; j++)
+        {
+            const Vec4f c = oneSided.at<Vec4f>(i, j);
+            const float t = tent.at<float>(i, j);
+            float best = t, gain = 0.f;
+            for (int a = 0; a < 2; a++)
+            {
+                const int s = (int)c[2 * a + 1];
+                if (s == 0)
+                    continue;
+                const int di = a == 0 ? 0 : s, dj = a == 0 ? s : 0;
+                const int i1 = i + di, j1 = j + dj, i2 = i + 2 * di, j2 = j + 2 * dj;
+                if (i1 < 0 || i1 >= h || j1 < 0 || j1 >= w)
+                    continue;
+                const float t1 = tent.at<float>(i1, j1);
+                const float e = (i2 >= 0 && i2 < h && j2 >= 0 && j2 < w) ? 2.f * t1 - tent.at<float>(i2, j2) : t1;
+                const float g = std::abs(t - e) - std::abs(c[2 * a] - e);
+                if (g > gain)
+                {
+                    gain = g;
+                    best = c[2 * a];
+                }
+            }
+            out.at<float>(i, j) = best;
+        }
+    return out;
+}
+
 } // namespace
 
 void reduceRobust(const Mat& src, int factor, double range, ReducedLuminance& dst)
@@ -86,8 +180,11 @@ void reduceRobust(const Mat& src, int factor, double range, ReducedLuminance& ds
     dst.mean.create(low, CV_32FC1);
     dst.minority.create(low, CV_32FC4);
     dst.slope.create(low, CV_32FC2);
+    Mat oneSided(low, CV_32FC4);
+    const double floor = kBendSampleFloor * range * kBendSampleFloor * range;
     parallel_for_(Range(0, low.height), [&](const Range& rows) {
         std::vector<float> cell, above, below;
+        std::vector<Vec2d> px, py;
         for (int i = rows.start; i < rows.end; i++)
         {
             const int y0 = i * factor, y1 = std::min(H, y0 + factor);
@@ -95,6 +192,7 @@ void reduceRobust(const Mat& src, int factor, double range, ReducedLuminance& ds
             float* out = dst.mean.ptr<float>(i);
             Vec4f* mino = dst.minority.ptr<Vec4f>(i);
             Vec2f* slope = dst.slope.ptr<Vec2f>(i);
+            Vec4f* side = oneSided.ptr<Vec4f>(i);
             for (int j = 0; j < low.width; j++)
             {
                 const int x0 = j * factor, x1 = std::min(W, x0 + factor);
@@ -156,6 +254,10 @@ void reduceRobust(const Mat& src, int factor, double range, ReducedLuminance& ds
                 const double ty = std::min((double)factor, std::min(cy + 1, H - cy));
                 const int xa = (int)std::floor(cx - tx) + 1, xb = (int)std::ceil(cx + tx) - 1;
                 const int ya = (int)std::floor(cy - ty) + 1, yb = (int)std::ceil(cy + ty) - 1;
+                // The inliers under the tent, collapsed to a profile along each axis (the texture
+                // of the other axis averages out), so that a bend across the tent can be found.
+                px.assign((size_t)(xb - xa + 1), Vec2d());
+                py.assign((size_t)(yb - ya + 1), Vec2d());
                 double sw = 0, swl = 0;
                 for (int y = ya; y <= yb; y++)
                 {
@@ -169,13 +271,19 @@ void reduceRobust(const Mat& src, int factor, double range, ReducedLuminance& ds
                             const double w = wy * (tx - std::abs(x - cx));
                             sw += w;
                             swl += w * l;
+                            px[x - xa] += Vec2d(w, w * l);
+                            py[y - ya] += Vec2d(w, w * l);
                         }
                     }
                 }
                 out[j] = (float)(swl / sw);   // sw > 0: the median pixel is within the tent
+                float vx, vy;
+                const int sx = oneSidedValue(px, xa - cx, floor, vx), sy = oneSidedValue(py, ya - cy, floor, vy);
+                side[j] = Vec4f(vx, (float)sx, vy, (float)sy);
             }
         }
     });
+    dst.mean = correctBendSamples(dst.mean, oneSided);
 }
 
 void reducedTrilateral(const Mat& lowLum, double sigma, double beta, double sigmaRange, Mat& base, Mat& gtheta)

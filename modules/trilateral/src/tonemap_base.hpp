@@ -31,6 +31,12 @@ constexpr double kUpsampleBoxNoise = 0.01;
 //! Near a bend: the half-box test lowers a minority level's weight by at most exp(-kMinorityBoxCap).
 constexpr double kMinorityBoxCap = 2.0;
 
+//! A cell's sample comes from one half of its tent where that half's line fits the tent's profile
+//! (along an axis) this many times better than the whole tent's line (reduceRobust).
+constexpr double kBendSampleRatio = 100.0;
+//! ... plus this floor, in units of sigma_s (squared: a mean squared residual).
+constexpr double kBendSampleFloor = 0.0025;
+
 //! Milliseconds since the tick count t0 (stage times of TonemapTrilateral).
 double msSince(int64 t0);
 
@@ -50,6 +56,17 @@ borders). The inliers of a cell are its values within `range` of the cell's medi
 the mean of the inliers of the cell and its neighbours under a tent (linear B-spline) of half-width
 `factor` around the cell's centre: a plain average would put a sample of intermediate value on
 every edge, and a plain cell mean aliases texture finer than the cells into a beat of the base.
+
+Where the tent straddles a bend of the illumination its mean mixes the two sides (a cell at the
+foot of a steep ramp lies up to a third of the ramp's rise per cell above the floor), and the
+reduced filter spreads that error to the neighbours. So the inliers under the tent are also
+collapsed to a profile along each axis (the other axis's texture averages out) and a line fitted
+to the whole profile and to each half of it, the centre included; where a half's line fits far
+better (kBendSampleRatio), its value at the centre is the sample, provided it is closer than the
+tent mean to the line through the tent means of the next two cells on that side (texture that a
+half-profile happens to follow is smoothed out of them; a plateau or ramp beyond the bend is
+continued by them). This is an ENO choice (essentially non-oscillatory: the stencil that does not
+cross the bend) for the samples only; the filter itself is unchanged.
 
 The values more than `range` above and below the median are the cell's minorities: for each, the
 mean of its values within `range` of its own median and their share of the cell (0 and 0 where
