@@ -75,7 +75,13 @@ reduced image, here reduced by the integer factor \f$f = \mathrm{round}(\sigma_{
 inliers of a cell are its values within \f$\sigma_s\f$ of the cell's median; each sample is the
 mean of the inliers under a tent of half-width \f$f\f$ around the cell's centre, so that no
 sample mixes the two sides of an edge and texture finer than the cells does not alias into the
-base. The trilateral filter's result is brought back to full resolution through its own model:
+base. Where the tent straddles a bend of the illumination (the foot or top of a steep ramp) its
+mean mixes the two sides, and the filter would spread that error to the neighbouring samples; so
+the inliers under the tent are also collapsed to a profile along each axis, a line is fitted to
+the whole profile and to each half of it (the centre included), and where a half's line fits more
+than 100 times better (residuals per degree of freedom) and its value at the centre is closer than
+the tent mean to the line through the next two samples on that side, that value is the sample (an
+ENO choice: the stencil that does not cross the bend). The trilateral filter's result is brought back to full resolution through its own model:
 every reduced sample j contributes its tilted plane \f$P_j(x) = B_j + g_j\cdot(x - x_j)\f$,
 evaluated at the pixel x and weighted by a cubic B-spline of the distance (the 4 x 4 nearest
 samples), by the share of its cell's pixels within \f$\sigma_s\f$ of the median, and by
@@ -113,15 +119,17 @@ runs at full resolution.
 
 **Where this departs from §4.1.** The paper filters the log luminance at full resolution with
 the rules of §3.3. Here: the range scales are in decades as above; the filter runs on the reduced
-image, and the reduction (tent, inliers, minorities) and the upsampling (its tilts, minority
-samples and range scale) are this module's; the gradient range has the lower bounds above. On
-synthetic scenes (test_tonemap_halo.cpp prints the table) steps leave bands below 0.5% of the
-compressed contrast; ramps, ridges and valleys of 3 decades over 24 px at 1 MP leave a tenth to
-a quarter of the bands of a bilateral base (0.6 for 5 decades), 96-px ramps and ridges about a
-quarter; but a ramp or ridge narrower than a cell (6 px at 1 MP) leaves 1.2 to 1.4 times them,
-ramps one to four reduced samples wide at 0.26 MP (12 px) 0.6 to 0.9 times, and a very gentle
-ramp (3 decades over 55 samples) 0.7 to 0.8 times, where a full-resolution filter leaves none.
-The half-box test near bends is this module's as well.
+image, and the reduction (tent, inliers, one-sided samples at bends, minorities) and the
+upsampling (its tilts, minority samples and range scale) are this module's; the gradient range has
+the lower bounds above. On synthetic scenes (test_tonemap_halo.cpp prints the table) steps leave
+bands below 0.5% of the compressed contrast; ramps, ridges and valleys of 3 or 5 decades over 24 px
+leave 0.05 to 0.21 of the bands of a bilateral base at 1 MP and at 0.26 MP, 96-px ramps and ridges
+of 3 decades about a fifth, 6-px ramps about a tenth; but a ridge narrower than a cell (6 px at
+1 MP) leaves 0.7 to 0.8 times them, a 2-decade ramp over 96 px a third, a very gentle ramp
+(3 decades over 55 samples) 0.6 to 0.8 times, where a full-resolution filter leaves none; and how
+well a ramp narrower than a few cells is followed depends on where it falls in the cells (one
+position of seven of a 5-decade ramp over 24 px at 1 MP: 1.7 times). The half-box test near bends
+is this module's as well.
 
 **Input.** CV_32FC3 linear BGR as for the other cv::Tonemap classes; CV_32FC1 (luminance only)
 and CV_32FC4 (BGRA, alpha ignored) are accepted too. The output is CV_32FC3 in [0, 1] (three
