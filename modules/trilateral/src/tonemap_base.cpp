@@ -76,7 +76,6 @@ double medianGradient(const Layout& L, const Field<float>& grad)
     return quantile(g, 0.5);
 }
 
-
 /** Weighted least-squares line through the profile points k0 .. k1 (position u0 + k, weight and
 weighted value per point): its value at u = 0 and its weighted mean squared residual. */
 void fitLine(const std::vector<Vec2d>& prof, double u0, int k0, int k1, double& value, double& residual)

@@ -183,7 +183,7 @@ const double kContrasts[] = { 1.6094379, 4.0, 4.6051702 };   // ln 5, the defaul
 const double kCornerBound = 0.7;
 
 // The bar asked for is halo <= max(0.25 x bilateral, 0.005) on every ramp and ridge. It is met by
-// the ramps, ridges and valleys 24 px wide (0.03 to 0.15 of the bilateral base's bands), the
+// the ramps, ridges and valleys 24 px wide (0.05 to 0.15 of the bilateral base's bands), the
 // 5-decade ramp (0.06 to 0.21), the 96-px ramps and ridges of 3 decades (0.17 to 0.23), the ramp
 // beside a step, the 6-px ramps and the 6-px ridge at 512. It is not met by the 6-px ridge at 1024
 // (0.74 to 0.79), the 96-px ramp of 2 decades at ln 5 and 4 (0.33 to 0.41), nor by the gentlest
