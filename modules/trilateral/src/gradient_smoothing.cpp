@@ -35,7 +35,7 @@ void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>
     const int bands = (H + kBandLines - 1) / kBandLines;
     parallel_for_(Range(0, bands), [&](const Range& range) {
         std::vector<WT> ring((size_t)(reach + 1) * slot);
-        std::vector<WT*> partner(reach + 1);
+        std::vector<WT*> partner(reach + 1), tapPartner(T);
         for (int b = range.start; b < range.end; b++)
         {
             const int y0 = b * kBandLines, y1 = std::min(H, y0 + kBandLines);
@@ -54,6 +54,13 @@ void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>
                 if (y < y0)
                     while (t1 > t0 && window.dy[t1 - 1] < y0 - y)
                         t1--;
+                // A line of the band that takes every tap goes through them column by column. In
+                // line order, taps dx and dx + 1 update overlapping vectors of the same partner
+                // line, and a load that overlaps a store still in flight waits until that store is
+                // written (store-to-load forwarding fails). Both orders take the taps of one dy by
+                // increasing dx, so every partner sum still receives its contributions in the
+                // same order wherever the bands begin.
+                const bool byColumn = y >= y0 && t0 == 0 && t1 == T;
                 kernels::GradientPairArgs<WT> a;
                 a.grad = grad.data;
                 a.out = y >= y0 ? out.data : nullptr;
@@ -64,9 +71,12 @@ void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>
                 a.width = W;
                 a.x0 = 0;
                 a.x1 = W;
-                a.taps = window.row(t0, t1);
-                a.dy = window.dy.data() + t0;
+                a.taps = byColumn ? window.columnRow() : window.row(t0, t1);
+                const int* dy = byColumn ? window.byColumn.dy.data() : window.dy.data() + t0;
+                for (int t = 0; t < a.taps.count; t++)
+                    tapPartner[t] = partner[dy[t]] + a.taps.dx[t];
                 a.partner = partner.data();
+                a.tapPartner = tapPartner.data();
                 a.partnerStride = stride;
                 a.rangeScale = scale;
                 kernels::smoothGradientPairRow(a);

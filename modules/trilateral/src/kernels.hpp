@@ -60,10 +60,11 @@ struct GradientPairArgs
     ptrdiff_t lineStart;
     int K, width, x0, x1;      //!< x0 = 0, x1 = width: whole lines
     TapRow<WT> taps;           //!< the half window's taps for this line (delta, dx, logWeight)
-    const int* dy;             //!< line offset of each tap
     WT* const* partner;        //!< partner[d]: the sums of line y + d, K + 1 rows (weights, then the
-                               //!< K weighted sums) of partnerStride values, column x at index x,
-                               //!< padded so that columns -dxMax - 64 .. width + dxMax + 64 exist
+                               //!< K weighted differences to the sample's own value) of
+                               //!< partnerStride values, column x at index x, padded so that
+                               //!< columns -dxMax - 64 .. width + dxMax + 64 exist
+    WT* const* tapPartner;     //!< per tap: partner[dy] + dx, its partner sums of column 0
     ptrdiff_t partnerStride;
     WT rangeScale;
 };

@@ -390,6 +390,9 @@ void smoothGradientRowT(const GradientRowArgs<typename O::T>& a)
 // samples: x adds it in registers, x + zeta in the partner sums of its line, which the caller
 // keeps until the line is complete (GradientPairArgs). A line's result is its own sums plus its
 // partner sums. OWN = false: a line above the caller's band, which only gives to the lines below.
+// Both sides sum w e with e = g(x) - g(x + zeta), the difference the weight is made of: it stays
+// in registers (the stage is bound by loads and stores, not by arithmetic), the partner adds it as
+// its neighbour minus its own value, x as the negative of that.
 
 template<class O, int KC, bool OWN, bool MASK>
 struct GradientPairStage
@@ -403,9 +406,8 @@ struct GradientPairStage
     const T* valid;
     const size_t total;
     const T* logWeight;
-    const int* dx;
-    const int* dy;
-    T* const* partner;
+    T* const* tapPartner;
+    const T* ownPartner;
     const size_t stride;
     const int count;
     const V scale;
@@ -414,19 +416,19 @@ struct GradientPairStage
 
     explicit GradientPairStage(const GradientPairArgs<T>& a)
         : grad(a.grad), out(a.out), valid(a.valid), total(a.total), logWeight(a.taps.logWeight),
-          dx(a.taps.dx), dy(a.dy), partner(a.partner), stride((size_t)a.partnerStride),
+          tapPartner(a.tapPartner), ownPartner(a.partner[0]), stride((size_t)a.partnerStride),
           count(a.taps.count), scale(O::all(a.rangeScale)) {}
 
     template<class L>
     CV_ALWAYS_INLINE void begin(ptrdiff_t base, int x, int, const L& ld)
     {
         xs = x;
-        // The centre tap: weight valid(x).
+        // The centre tap: weight valid(x), difference 0.
         vcen = MASK ? ld(valid + base) : O::all(1);
         for (int k = 0; k < K; k++)
         {
             cen[k] = ld(grad + (size_t)k * total + base);
-            acc[k] = MASK ? cen[k] * vcen : cen[k];
+            acc[k] = O::zero();
         }
         sum = vcen;
     }
@@ -436,11 +438,12 @@ struct GradientPairStage
     template<bool SELECT, bool KEEP, class L>
     CV_ALWAYS_INLINE void tap(int t, ptrdiff_t off, const L& ld, const V& keep)
     {
+        V e[K];
         V d2 = O::zero();
         for (int k = 0; k < K; k++)
         {
-            const V e = ld(grad + (size_t)k * total + off) - cen[k];   // read again below, see GradientStage
-            d2 = O::fma(e, e, d2);
+            e[k] = cen[k] - ld(grad + (size_t)k * total + off);
+            d2 = O::fma(e[k], e[k], d2);
         }
         V w = O::exp2(O::fma(d2, scale, O::all(logWeight[t])));
         if (KEEP)
@@ -451,16 +454,16 @@ struct GradientPairStage
         {
             sum = sum + w;
             for (int k = 0; k < K; k++)
-                acc[k] = O::fma(w, ld(grad + (size_t)k * total + off), acc[k]);
+                acc[k] = O::fma(w, e[k], acc[k]);
         }
         // The partner's sums; their rows are padded, so the lanes outside the line (weight 0)
         // stay inside the rows.
-        T* p = partner[dy[t]] + xs + dx[t];
+        T* p = tapPartner[t] + xs;
         O::store(p, O::load(p) + w);
         for (int k = 0; k < K; k++)
         {
             T* q = p + (k + 1) * stride;
-            O::store(q, O::fma(w, cen[k], O::load(q)));
+            O::store(q, O::fma(w, e[k], O::load(q)));
         }
     }
 
@@ -468,10 +471,11 @@ struct GradientPairStage
     {
         if (!OWN)
             return;
-        const T* p = partner[0] + xs;
+        const T* p = ownPartner + xs;
         const V total_ = sum + O::load(p);
         for (int k = 0; k < K; k++)
-            storeLanes<O>(out + (size_t)k * total + base, (acc[k] + O::load(p + (k + 1) * stride)) / total_, m);
+            storeLanes<O>(out + (size_t)k * total + base,
+                          cen[k] + (O::load(p + (k + 1) * stride) - acc[k]) / total_, m);
     }
 };
 

@@ -59,10 +59,21 @@ struct PairWindow
     std::vector<WT> logWeight;
     int reachY = 0, reachX = 0;   //!< largest dy and |dx|
 
+    /** The same taps sorted by increasing dx, then decreasing dy: consecutive taps update the sums
+    of different partner lines. Taps with the same dy keep their relative order (increasing dx). */
+    struct ByColumn
+    {
+        std::vector<ptrdiff_t> delta;
+        std::vector<int> dx, dy;
+        std::vector<WT> logWeight;
+    } byColumn;
+
     PairWindow(const Layout& L, double sigma, int radius);
     int count() const { return (int)delta.size(); }
     //! Taps [begin, end) as a TapRow (no Chebyshev norms: the gradient smoothing needs none).
     kernels::TapRow<WT> row(int begin, int end) const;
+    //! All taps in column order as a TapRow.
+    kernels::TapRow<WT> columnRow() const;
 };
 
 /** Calls body(line, x0, x1, taps) for every chunk [x0, x1) of every line, in parallel, with the
