@@ -19,8 +19,11 @@ enum { kBandLines = 64 };
 
 // A 2-D signal over the pairs of the half window, bands of lines in parallel. A band first runs
 // the reachY lines above it for their contributions to its lines only (the taps that reach the
-// band: a prefix of the half window), so every sample receives the same contributions in the same
-// order wherever the bands begin: the results depend neither on the bands nor on the threads.
+// band), so every sample receives the same contributions in the same order wherever the bands
+// begin: the results depend neither on the bands nor on the threads. The taps go column by column
+// (PairWindow): in line order, taps dx and dx + 1 would update overlapping vectors of the same
+// partner line, and a load that overlaps a store still in flight waits until that store is written
+// (store-to-load forwarding fails).
 template<typename WT>
 void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>& valid, double sigmaSpace,
                          int windowRadius, WT scale, Field<WT>& out)
@@ -36,6 +39,9 @@ void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>
     parallel_for_(Range(0, bands), [&](const Range& range) {
         std::vector<WT> ring((size_t)(reach + 1) * slot);
         std::vector<WT*> partner(reach + 1), tapPartner(T);
+        std::vector<ptrdiff_t> delta(T);
+        std::vector<int> dx(T);
+        std::vector<WT> logWeight(T);
         for (int b = range.start; b < range.end; b++)
         {
             const int y0 = b * kBandLines, y1 = std::min(H, y0 + kBandLines);
@@ -47,20 +53,21 @@ void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>
                 std::fill(fresh, fresh + slot, (WT)0);
                 for (int d = 0; d <= reach; d++)
                     partner[d] = ring.data() + (size_t)((y + d) % (reach + 1)) * slot + pad;
-                // Taps that stay inside the signal (dy <= H - 1 - y) and, above the band, reach it.
-                int t0 = 0, t1 = T;
-                while (t0 < T && window.dy[t0] > H - 1 - y)
-                    t0++;
-                if (y < y0)
-                    while (t1 > t0 && window.dy[t1 - 1] < y0 - y)
-                        t1--;
-                // A line of the band that takes every tap goes through them column by column. In
-                // line order, taps dx and dx + 1 update overlapping vectors of the same partner
-                // line, and a load that overlaps a store still in flight waits until that store is
-                // written (store-to-load forwarding fails). Both orders take the taps of one dy by
-                // increasing dx, so every partner sum still receives its contributions in the
-                // same order wherever the bands begin.
-                const bool byColumn = y >= y0 && t0 == 0 && t1 == T;
+                // The taps that stay inside the signal and, from a line above the band, reach it.
+                const int dyMin = y < y0 ? y0 - y : 0, dyMax = H - 1 - y;
+                kernels::TapRow<WT> taps = {};
+                taps.delta = delta.data();
+                taps.dx = dx.data();
+                taps.logWeight = logWeight.data();
+                for (int t = 0; t < T; t++)
+                    if (window.dy[t] >= dyMin && window.dy[t] <= dyMax)
+                    {
+                        const int i = taps.count++;
+                        delta[i] = window.delta[t];
+                        dx[i] = window.dx[t];
+                        logWeight[i] = window.logWeight[t];
+                        tapPartner[i] = partner[window.dy[t]] + window.dx[t];
+                    }
                 kernels::GradientPairArgs<WT> a;
                 a.grad = grad.data;
                 a.out = y >= y0 ? out.data : nullptr;
@@ -71,10 +78,7 @@ void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>
                 a.width = W;
                 a.x0 = 0;
                 a.x1 = W;
-                a.taps = byColumn ? window.columnRow() : window.row(t0, t1);
-                const int* dy = byColumn ? window.byColumn.dy.data() : window.dy.data() + t0;
-                for (int t = 0; t < a.taps.count; t++)
-                    tapPartner[t] = partner[dy[t]] + a.taps.dx[t];
+                a.taps = taps;
                 a.partner = partner.data();
                 a.tapPartner = tapPartner.data();
                 a.partnerStride = stride;

@@ -93,7 +93,7 @@ PairWindow<WT>::PairWindow(const Layout& L, double sigma, int radius)
             order.push_back(t);
     }
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return w.outer[a] != w.outer[b] ? w.outer[a] > w.outer[b] : w.dx[a] < w.dx[b];
+        return w.dx[a] != w.dx[b] ? w.dx[a] < w.dx[b] : w.outer[a] > w.outer[b];
     });
     for (int t : order)
     {
@@ -104,38 +104,6 @@ PairWindow<WT>::PairWindow(const Layout& L, double sigma, int radius)
         reachY = std::max(reachY, w.outer[t]);
         reachX = std::max(reachX, std::abs(w.dx[t]));
     }
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return w.dx[a] != w.dx[b] ? w.dx[a] < w.dx[b] : w.outer[a] > w.outer[b];
-    });
-    for (int t : order)
-    {
-        byColumn.delta.push_back(w.delta[t]);
-        byColumn.dx.push_back(w.dx[t]);
-        byColumn.dy.push_back(w.outer[t]);
-        byColumn.logWeight.push_back(w.logWeight[t]);
-    }
-}
-
-template<typename WT>
-kernels::TapRow<WT> PairWindow<WT>::row(int begin, int end) const
-{
-    kernels::TapRow<WT> r = {};
-    r.delta = delta.data() + begin;
-    r.dx = dx.data() + begin;
-    r.logWeight = logWeight.data() + begin;
-    r.count = end - begin;
-    return r;
-}
-
-template<typename WT>
-kernels::TapRow<WT> PairWindow<WT>::columnRow() const
-{
-    kernels::TapRow<WT> r = {};
-    r.delta = byColumn.delta.data();
-    r.dx = byColumn.dx.data();
-    r.logWeight = byColumn.logWeight.data();
-    r.count = (int)byColumn.delta.size();
-    return r;
 }
 
 template<typename WT>

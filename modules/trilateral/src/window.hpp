@@ -50,7 +50,8 @@ struct LineTaps
 
 /** The half of the domain window of a 2-D signal over which the gradient smoothing visits each
 pair of samples once: the offsets (dy, dx) of Window with dy > 0, or dy = 0 and dx > 0, sorted by
-decreasing dy (the taps that reach at least k lines down are a prefix), then increasing dx. */
+increasing dx, then decreasing dy, so that consecutive taps update the partner sums of different
+lines (GradientPairArgs). */
 template<typename WT>
 struct PairWindow
 {
@@ -59,21 +60,8 @@ struct PairWindow
     std::vector<WT> logWeight;
     int reachY = 0, reachX = 0;   //!< largest dy and |dx|
 
-    /** The same taps sorted by increasing dx, then decreasing dy: consecutive taps update the sums
-    of different partner lines. Taps with the same dy keep their relative order (increasing dx). */
-    struct ByColumn
-    {
-        std::vector<ptrdiff_t> delta;
-        std::vector<int> dx, dy;
-        std::vector<WT> logWeight;
-    } byColumn;
-
     PairWindow(const Layout& L, double sigma, int radius);
     int count() const { return (int)delta.size(); }
-    //! Taps [begin, end) as a TapRow (no Chebyshev norms: the gradient smoothing needs none).
-    kernels::TapRow<WT> row(int begin, int end) const;
-    //! All taps in column order as a TapRow.
-    kernels::TapRow<WT> columnRow() const;
 };
 
 /** Calls body(line, x0, x1, taps) for every chunk [x0, x1) of every line, in parallel, with the
