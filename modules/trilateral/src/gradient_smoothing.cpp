@@ -20,17 +20,21 @@ enum { kBandLines = 64 };
 // A 2-D signal over the pairs of the half window, bands of lines in parallel. A band first runs
 // the reachY lines above it for their contributions to its lines only (the taps that reach the
 // band), so every sample receives the same contributions in the same order wherever the bands
-// begin: the results depend neither on the bands nor on the threads. The taps go column by column
-// (PairWindow): in line order, taps dx and dx + 1 would update overlapping vectors of the same
-// partner line, and a load that overlaps a store still in flight waits until that store is written
-// (store-to-load forwarding fails).
+// begin: the results depend neither on the bands nor on the threads.
+// The tap order (PairWindow): in line order, taps dx and dx + 1 update overlapping vectors of the
+// same partner line, and a load that overlaps a store still in flight waits until that store is
+// written (store-to-load forwarding fails); column order avoids that but jumps between lines at
+// every tap, and with more than two gradient planes, which lie a multiple of 4 KiB apart for
+// common image sizes and so share cache sets, those jumps evict the planes' lines. Column order
+// for one channel, line order for more (the faster of the two for each, measured at 1024x768
+// and 1024x512).
 template<typename WT>
 void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>& valid, double sigmaSpace,
                          int windowRadius, WT scale, Field<WT>& out)
 {
     const int K = grad.components, H = L.size[0], W = L.width();
     const size_t n = L.total;
-    const PairWindow<WT> window(L, sigmaSpace, windowRadius);
+    const PairWindow<WT> window(L, sigmaSpace, windowRadius, K <= 2);
     const int reach = window.reachY, T = window.count();
     const int pad = window.reachX + 64;               // the widest vector of lanes past the ends
     const ptrdiff_t stride = W + 2 * pad;

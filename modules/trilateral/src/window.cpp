@@ -81,7 +81,7 @@ Window<WT>::Window(const Layout& L, double sigma, int radius_)
 }
 
 template<typename WT>
-PairWindow<WT>::PairWindow(const Layout& L, double sigma, int radius)
+PairWindow<WT>::PairWindow(const Layout& L, double sigma, int radius, bool columnOrder)
 {
     CV_Assert(L.ndims == 2 && radius >= 0);
     const Window<WT> w(L, sigma, radius);
@@ -93,7 +93,9 @@ PairWindow<WT>::PairWindow(const Layout& L, double sigma, int radius)
             order.push_back(t);
     }
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return w.dx[a] != w.dx[b] ? w.dx[a] < w.dx[b] : w.outer[a] > w.outer[b];
+        if (columnOrder && w.dx[a] != w.dx[b])
+            return w.dx[a] < w.dx[b];
+        return w.outer[a] != w.outer[b] ? w.outer[a] > w.outer[b] : w.dx[a] < w.dx[b];
     });
     for (int t : order)
     {

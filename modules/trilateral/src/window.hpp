@@ -50,8 +50,9 @@ struct LineTaps
 
 /** The half of the domain window of a 2-D signal over which the gradient smoothing visits each
 pair of samples once: the offsets (dy, dx) of Window with dy > 0, or dy = 0 and dx > 0, sorted by
-increasing dx, then decreasing dy, so that consecutive taps update the partner sums of different
-lines (GradientPairArgs). */
+decreasing dy, then increasing dx (line order) or by increasing dx, then decreasing dy (column
+order: consecutive taps update the partner sums of different lines, GradientPairArgs). Taps with
+the same dy come by increasing dx in both. */
 template<typename WT>
 struct PairWindow
 {
@@ -60,7 +61,7 @@ struct PairWindow
     std::vector<WT> logWeight;
     int reachY = 0, reachX = 0;   //!< largest dy and |dx|
 
-    PairWindow(const Layout& L, double sigma, int radius);
+    PairWindow(const Layout& L, double sigma, int radius, bool columnOrder);
     int count() const { return (int)delta.size(); }
 };
 
