@@ -61,8 +61,8 @@ struct GradientPairArgs
     int K, width, x0, x1;      //!< x0 = 0, x1 = width: whole lines
     TapRow<WT> taps;           //!< the half window's taps for this line (delta, dx, logWeight)
     WT* const* partner;        //!< partner[d]: the sums of line y + d, K + 1 rows (weights, then the
-                               //!< K weighted differences to the sample's own value) of
-                               //!< partnerStride values, column x at index x, padded so that
+                               //!< K weighted differences, neighbour minus the sample's own
+                               //!< value) of partnerStride values, column x at index x, padded so that
                                //!< columns -dxMax - 64 .. width + dxMax + 64 exist
     WT* const* tapPartner;     //!< per tap: partner[dy] + dx, its partner sums of column 0
     ptrdiff_t partnerStride;
