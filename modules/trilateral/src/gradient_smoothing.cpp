@@ -19,15 +19,22 @@ enum { kBandLines = 64 };
 
 // A 2-D signal over the pairs of the half window, bands of lines in parallel. A band first runs
 // the reachY lines above it for their contributions to its lines only (the taps that reach the
-// band: a prefix of the half window), so every sample receives the same contributions in the same
-// order wherever the bands begin: the results depend neither on the bands nor on the threads.
+// band), so every sample receives the same contributions in the same order wherever the bands
+// begin: the results depend neither on the bands nor on the threads.
+// The tap order (PairWindow): in line order, taps dx and dx + 1 update overlapping vectors of the
+// same partner line, and a load that overlaps a store still in flight waits until that store is
+// written (store-to-load forwarding fails); column order avoids that but jumps between lines at
+// every tap, and with more than two gradient planes, which lie a multiple of 4 KiB apart for
+// common image sizes and so share cache sets, those jumps evict the planes' lines. Column order
+// for one channel, line order for more (the faster of the two for each, measured at 1024x768
+// and 1024x512).
 template<typename WT>
 void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>& valid, double sigmaSpace,
                          int windowRadius, WT scale, Field<WT>& out)
 {
     const int K = grad.components, H = L.size[0], W = L.width();
     const size_t n = L.total;
-    const PairWindow<WT> window(L, sigmaSpace, windowRadius);
+    const PairWindow<WT> window(L, sigmaSpace, windowRadius, K <= 2);
     const int reach = window.reachY, T = window.count();
     const int pad = window.reachX + 64;               // the widest vector of lanes past the ends
     const ptrdiff_t stride = W + 2 * pad;
@@ -35,7 +42,10 @@ void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>
     const int bands = (H + kBandLines - 1) / kBandLines;
     parallel_for_(Range(0, bands), [&](const Range& range) {
         std::vector<WT> ring((size_t)(reach + 1) * slot);
-        std::vector<WT*> partner(reach + 1);
+        std::vector<WT*> partner(reach + 1), tapPartner(T);
+        std::vector<ptrdiff_t> delta(T);
+        std::vector<int> dx(T);
+        std::vector<WT> logWeight(T);
         for (int b = range.start; b < range.end; b++)
         {
             const int y0 = b * kBandLines, y1 = std::min(H, y0 + kBandLines);
@@ -47,13 +57,21 @@ void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>
                 std::fill(fresh, fresh + slot, (WT)0);
                 for (int d = 0; d <= reach; d++)
                     partner[d] = ring.data() + (size_t)((y + d) % (reach + 1)) * slot + pad;
-                // Taps that stay inside the signal (dy <= H - 1 - y) and, above the band, reach it.
-                int t0 = 0, t1 = T;
-                while (t0 < T && window.dy[t0] > H - 1 - y)
-                    t0++;
-                if (y < y0)
-                    while (t1 > t0 && window.dy[t1 - 1] < y0 - y)
-                        t1--;
+                // The taps that stay inside the signal and, from a line above the band, reach it.
+                const int dyMin = y < y0 ? y0 - y : 0, dyMax = H - 1 - y;
+                kernels::TapRow<WT> taps = {};
+                taps.delta = delta.data();
+                taps.dx = dx.data();
+                taps.logWeight = logWeight.data();
+                for (int t = 0; t < T; t++)
+                    if (window.dy[t] >= dyMin && window.dy[t] <= dyMax)
+                    {
+                        const int i = taps.count++;
+                        delta[i] = window.delta[t];
+                        dx[i] = window.dx[t];
+                        logWeight[i] = window.logWeight[t];
+                        tapPartner[i] = partner[window.dy[t]] + window.dx[t];
+                    }
                 kernels::GradientPairArgs<WT> a;
                 a.grad = grad.data;
                 a.out = y >= y0 ? out.data : nullptr;
@@ -64,9 +82,9 @@ void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>
                 a.width = W;
                 a.x0 = 0;
                 a.x1 = W;
-                a.taps = window.row(t0, t1);
-                a.dy = window.dy.data() + t0;
+                a.taps = taps;
                 a.partner = partner.data();
+                a.tapPartner = tapPartner.data();
                 a.partnerStride = stride;
                 a.rangeScale = scale;
                 kernels::smoothGradientPairRow(a);

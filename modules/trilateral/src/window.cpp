@@ -81,7 +81,7 @@ Window<WT>::Window(const Layout& L, double sigma, int radius_)
 }
 
 template<typename WT>
-PairWindow<WT>::PairWindow(const Layout& L, double sigma, int radius)
+PairWindow<WT>::PairWindow(const Layout& L, double sigma, int radius, bool columnOrder)
 {
     CV_Assert(L.ndims == 2 && radius >= 0);
     const Window<WT> w(L, sigma, radius);
@@ -93,6 +93,8 @@ PairWindow<WT>::PairWindow(const Layout& L, double sigma, int radius)
             order.push_back(t);
     }
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        if (columnOrder && w.dx[a] != w.dx[b])
+            return w.dx[a] < w.dx[b];
         return w.outer[a] != w.outer[b] ? w.outer[a] > w.outer[b] : w.dx[a] < w.dx[b];
     });
     for (int t : order)
@@ -104,17 +106,6 @@ PairWindow<WT>::PairWindow(const Layout& L, double sigma, int radius)
         reachY = std::max(reachY, w.outer[t]);
         reachX = std::max(reachX, std::abs(w.dx[t]));
     }
-}
-
-template<typename WT>
-kernels::TapRow<WT> PairWindow<WT>::row(int begin, int end) const
-{
-    kernels::TapRow<WT> r = {};
-    r.delta = delta.data() + begin;
-    r.dx = dx.data() + begin;
-    r.logWeight = logWeight.data() + begin;
-    r.count = end - begin;
-    return r;
 }
 
 template<typename WT>

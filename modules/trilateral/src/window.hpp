@@ -54,7 +54,9 @@ struct LineTaps
 
 /** The half of the domain window of a 2-D signal over which the gradient smoothing visits each
 pair of samples once: the offsets (dy, dx) of Window with dy > 0, or dy = 0 and dx > 0, sorted by
-decreasing dy (the taps that reach at least k lines down are a prefix), then increasing dx. */
+decreasing dy, then increasing dx (line order) or by increasing dx, then decreasing dy (column
+order: consecutive taps update the partner sums of different lines, GradientPairArgs). Taps with
+the same dy come by increasing dx in both. */
 template<typename WT>
 struct PairWindow
 {
@@ -63,10 +65,8 @@ struct PairWindow
     std::vector<WT> logWeight;
     int reachY = 0, reachX = 0;   //!< largest dy and |dx|
 
-    PairWindow(const Layout& L, double sigma, int radius);
+    PairWindow(const Layout& L, double sigma, int radius, bool columnOrder);
     int count() const { return (int)delta.size(); }
-    //! Taps [begin, end) as a TapRow (no Chebyshev norms: the gradient smoothing needs none).
-    kernels::TapRow<WT> row(int begin, int end) const;
 };
 
 /** Calls body(line, x0, x1, taps) for every chunk [x0, x1) of every line, in parallel, with the
