@@ -179,7 +179,9 @@ def evaluate(args, mm, runner):
                 Vn = V
             else:
                 seed = 1000 * mi + 100 * KINDS.index(kind) + LEVELS.index(level)
-                Vn = add_noise(V, F, edge, kind, level, seed)
+                # As the programs read it (OpenMesh's float coordinates), so that an output equal to
+                # its input scores as its input.
+                Vn = add_noise(V, F, edge, kind, level, seed).astype(np.float32).astype(np.float64)
             if not os.path.exists(path):
                 mm.write_off(path, Vn, F)
             row = {"mesh": mesh, "half": half, "kind": kind, "level": level,

@@ -30,6 +30,36 @@ double residualScale(const std::vector<Residual>& r)
     return 1.4826 * a[a.size() / 2];
 }
 
+/** Whether v lies on one side of the tangent plane of every neighbour u, farther than @p limit:
+the plane through u orthogonal to the area-weighted normal of u's faces that do not hold v, which
+v's position does not enter. An impulse lies off them all; the tip of a cone or a vertex of a
+crease lies in the planes of its neighbours along the feature lines (a tangent plane of a cone
+holds its generator, the bisecting plane of a crease holds the crease). */
+bool offAllNeighbourPlanes(const Topology& t, const std::vector<Vec3d>& X, int v, double limit)
+{
+    int side = 0;
+    for (const int* u = t.vertexVertices.begin(v); u != t.vertexVertices.end(v); ++u)
+    {
+        Vec3d n;
+        for (const int* f = t.vertexFaces.begin(*u); f != t.vertexFaces.end(*u); ++f)
+        {
+            const Vec3i& q = t.faces[*f];
+            if (q[0] == v || q[1] == v || q[2] == v)
+                continue;
+            n += (X[q[1]] - X[q[0]]).cross(X[q[2]] - X[q[0]]);
+        }
+        const double len = norm(n);
+        if (!(len > 0))
+            return false;
+        const double d = (X[v] - X[*u]).dot(n) / len;
+        const int s = d > limit ? 1 : d < -limit ? -1 : 0;
+        if (s == 0 || (side != 0 && s != side))
+            return false;
+        side = s;
+    }
+    return side != 0;
+}
+
 } // namespace
 
 int removeImpulses(const Topology& t, std::vector<Vec3d>& X, const std::vector<double>& edge)
@@ -49,8 +79,14 @@ int removeImpulses(const Topology& t, std::vector<Vec3d>& X, const std::vector<d
         vertexResiduals(t, X, N, edge, r);
         // The noise of the mesh as the first round reads it: later rounds test against the same
         // level, not against the lower one that the removed impulses leave.
+        // Where the fine-scale residual is mostly the surface's shape (whiteNoise well below it),
+        // its outliers are mostly features: the bar rises by the ratio.
         if (sigma < 0)
-            sigma = std::max(residualScale(r), kNoiseFloor);
+        {
+            const double fine = residualScale(r);
+            const double white = whiteNoise(fine, coarseScaleNoise(t, X, N, edge));
+            sigma = std::max(fine, kNoiseFloor) * std::max(1.0, std::pow(fine / std::max(white, kNoiseFloor), kImpulseShapePower));
+        }
         const double limit = kImpulseThreshold * sigma;
         std::atomic<int> found(0);
         parallel_for_(Range(0, nv), [&](const Range& range) {
@@ -113,6 +149,8 @@ int removeImpulses(const Topology& t, std::vector<Vec3d>& X, const std::vector<d
                     ss += sw * sw;
                 }
                 if (!complete || !(cc > 0) || !(ss > 0) || sc * sc < kImpulseFit * cc * ss)
+                    continue;
+                if (!offAllNeighbourPlanes(t, X, v, kImpulsePlaneOffset * sigma * edge[v]))
                     continue;
                 shift[v] = N[v] * (-sc / cc);
                 found++;

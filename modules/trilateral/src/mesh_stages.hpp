@@ -199,6 +199,8 @@ const double kMembraneWeight = 4.0;         //!< weight of the tangential membra
 const int kLeastSquaresPasses = 4, kClosedFormPasses = 2;
 const double kImpulseThreshold = 4.0;       //!< an impulse's residual, in deviations of the noise
 const double kImpulseFit = 0.7;             //!< share of the residual energy an impulse's pattern must explain
+const double kImpulseShapePower = 0.5;     //!< the bar's rise with the fine over the white noise estimate
+const double kImpulsePlaneOffset = 2.0;     //!< an impulse's least offset from its neighbours' planes, in deviations of the noise
 const int kCoarseAveraging = 4;            //!< averagings of the coarse scale of the noise estimate
 const int kCoarseSamples = 8192;            //!< vertices at most whose coarse residual is measured
 const double kFineShapeShare = 0.11;        //!< fine-scale share of the shape's coarse-scale excess
