@@ -195,7 +195,15 @@ TrilateralMeshParams deriveForMesh(const Input& in, const std::vector<Vec3d>& N,
     checkWindowWork(t, in.X, windows, "sigmaSpace");
     m.spread = sigma > 0 ? normalSpread(t, in.X, N, atVertex) : 0.0;
     // The closed form's constants were chosen with the fine-scale estimate alone.
-    m.noise = solver == TRILATERAL_MESH_SOLVER_CLOSED_FORM ? positionNoise(t, in.X, N, edge) : meshNoise(t, in.X, N, edge);
+    const double fine = positionNoise(t, in.X, N, edge);
+    if (solver == TRILATERAL_MESH_SOLVER_CLOSED_FORM)
+        m.noise = fine;
+    else
+    {
+        const double coarse = coarseScaleNoise(t, in.X, N, edge);
+        m.noise = whiteNoise(fine, coarse);
+        m.coarseShape = std::sqrt(std::max(0.0, coarse * coarse - fine * fine));
+    }
     m.tangentNoise = tangentNoise(t, in.X, N, edge);
     m.normalVariation = normalVariation(t, in.geom);
     const TrilateralMeshParams p = deriveParams(m, s.sigmaSpace, s.beta, s.tuning, solver, s.iterations, s.overrides);

@@ -393,6 +393,10 @@ TrilateralMeshParams deriveParams(const MeshMeasures& m, double sigmaSpace, doub
     // No noise beyond what a clean tessellation reads: nothing to filter (the impulses are gone).
     if (noiseAware && iterations < 0 && removed == 0)
         p.iterations = 0;
+    // Noise far below the shape's energy at the coarse scale (a coarse mesh whose features lie at
+    // the scale of its edges): the passes would take away shape with the noise.
+    if (noiseAware && leastSquares && iterations < 0 && removed < kShapeGate * m.coarseShape)
+        p.iterations = 0;
     const double noise = std::max(removed, kNoiseFloor);
     p.distanceNoise = noiseAware ? m.noise * m.meanEdge : 0.0;
     p.normalNoise = noiseAware ? kNormalNoisePerNoise * m.noise : 0.0;

@@ -206,6 +206,7 @@ const int kCoarseSamples = 8192;            //!< vertices at most whose coarse r
 const double kFineShapeShare = 0.11;        //!< fine-scale share of the shape's coarse-scale excess
 const double kDetailNoise = 0.04;           //!< noise a clean tessellation reads, in edges: not removed
 const int kImpulseRounds = 3;
+const double kShapeGate = 0.3;              //!< no pass when the noise is below this share of the shape's coarse-scale excess
 const int kMaxIterations = 100;             //!< passes at most (TrilateralMeshFilter's limits)
 //! The cost ceiling of the window searches: the vertices reached, summed over the centres of one
 //! search stage (2^32; the face stages reach about four times as many faces).
@@ -233,6 +234,7 @@ struct MeshMeasures
     double noise = 0;       //!< meshNoise, in local edge lengths
     double tangentNoise = 0;    //!< tangentNoise, in local edge lengths
     double normalVariation = 0; //!< normalVariation of the input
+    double coarseShape = 0;     //!< the coarse-scale excess sqrt(coarse^2 - fine^2) of the noise estimates, in local edge lengths
 };
 
 /** The noise the defaults remove, in local edge lengths: sqrt(noise^2 - kDetailNoise^2), the
