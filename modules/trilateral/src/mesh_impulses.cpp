@@ -150,7 +150,8 @@ int removeImpulses(const Topology& t, std::vector<Vec3d>& X, const std::vector<d
                 }
                 if (!complete || !(cc > 0) || !(ss > 0) || sc * sc < kImpulseFit * cc * ss)
                     continue;
-                if (!offAllNeighbourPlanes(t, X, v, kImpulsePlaneOffset * sigma * edge[v]))
+                // A vertex taken for an impulse once has passed this test: later rounds refine it.
+                if (!moved[v] && !offAllNeighbourPlanes(t, X, v, kImpulsePlaneOffset * sigma * edge[v]))
                     continue;
                 shift[v] = N[v] * (-sc / cc);
                 found++;

@@ -13,14 +13,11 @@ namespace opencv_test { namespace {
 
 using namespace mesh_test;
 
-/** The output's mean normal error against the input's: no worse. Impulses this light (5 % of the
-vertices moved by 0.05 edge lengths, the input within half a degree of the truth) are partly
-below what the impulse removal can tell from the tessellation's own roughness, and it moves a
-few corners that look like impulses; there the output may be up to 0.1 degree above the input
-(gd_Block: 0.38 against 0.36). The bound is the input, not an earlier output of the filter. */
-void expectNoWorse(double output, double input, NoiseKind kind)
+/** The output's mean normal error against the input's: no worse, for every kind of noise. The
+bound is the input, not an earlier output of the filter. */
+void expectNoWorse(double output, double input)
 {
-    EXPECT_LE(output, input + (kind == NOISE_IMPULSIVE ? 0.1 : 0.0));
+    EXPECT_LE(output, input);
 }
 
 //! A fine torus: about 0.1 of its tube radius per edge, 4000 faces.
@@ -116,7 +113,7 @@ void expectNeverWorse(const Mesh& clean, int seed)
         SCOPED_TRACE(cv::format("noise kind %d, level %g", (int)kind, level));
         const Mesh noisy = addNoise(clean, kind, level, seed + kind);
         trilateralMeshFilter(noisy.V, noisy.F, out.V);
-        expectNoWorse(meanNormalError(out, clean), meanNormalError(noisy, clean), kind);
+        expectNoWorse(meanNormalError(out, clean), meanNormalError(noisy, clean));
     }
 }
 
@@ -136,14 +133,15 @@ TEST(TrilateralMeshNoise, never_worse_than_the_input_on_procedural_meshes)
 }
 
 // The same on clean meshes of the evaluation, when they are there: those of the half its
-// constants were chosen on (scripts/eval_mesh.py) but the decimated knight, whose 1000 faces
-// leave its shape as rough from edge to edge as noise (see doc/mesh_denoising.md).
+// constants were chosen on (scripts/eval_mesh.py), the decimated knight included, whose 1000
+// faces leave its shape as rough from edge to edge as noise (see doc/mesh_denoising.md).
 TEST(TrilateralMeshNoise, never_worse_than_the_input_on_the_evaluation_meshes)
 {
     const std::string dir = sharedDataDir();
     if (dir.empty())
         GTEST_SKIP() << "evaluation data not found (TRILATERAL_SHARED_DIR)";
-    const char* files[] = {"clean/libigl_fandisk.off", "pairs/gd_Fandisk0.3/Original.obj", "pairs/gd_Block0.4/Original.obj"};
+    const char* files[] = {"clean/libigl_fandisk.off", "pairs/gd_Fandisk0.3/Original.obj", "pairs/gd_Block0.4/Original.obj",
+                           "clean/libigl_decimated-knight.off"};
     int tested = 0;
     for (const char* file : files)
     {
@@ -175,7 +173,14 @@ TEST(TrilateralMeshNoise, a_coarse_mesh_is_not_taken_for_noise)
     Mesh out{Mat(), clean.F};
     f->filter(clean.V, clean.F, out.V);
     EXPECT_EQ(f->getStatistics().passes, 0);
+    // Its sharp tips lie in the tangent planes of their neighbours: no impulse.
+    EXPECT_EQ(f->getStatistics().impulseVertices, 0);
     EXPECT_LT(meanMoveInEdges(clean, out.V), 0.05);
+    // Noise of 0.1 edge lengths is far below what its shape reads at the coarse scale: the passes
+    // would take shape away with it, and none runs.
+    const Mesh noisy = addNoise(clean, NOISE_ALONG_NORMALS, 0.1, 47);
+    f->filter(noisy.V, noisy.F, out.V);
+    EXPECT_EQ(f->getStatistics().passes, 0);
     // Light noise reads light (below the tessellation's own level: no pass either); heavier noise
     // is recovered within a quarter.
     const Mesh light = addNoise(clean, NOISE_ALONG_NORMALS, 0.05, 41);
