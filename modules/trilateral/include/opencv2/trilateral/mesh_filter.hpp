@@ -87,7 +87,10 @@ in normalNoise and distanceNoise, which report the estimate):
 - iterations (at most): 4 for the least-squares pipeline, which stops earlier when a pass moves
   no vertex by more than 0.001 local edge lengths; 2 for the closed form; none for either when
   \f$\hat\nu\f$ is 0 (no noise beyond the tessellation's own: the output is the input after the
-  impulse removal).
+  impulse removal), and none for the least-squares pipeline when \f$\hat\nu\f$ is below 0.3 of
+  the shape's excess at the coarse scale, \f$\sqrt{c^2 - f^2}\f$ with f and c the fine- and
+  coarse-scale estimates of the noise (a coarse mesh whose features lie at the scale of its edges
+  loses more shape to a pass than it has noise to lose).
 
 TRILATERAL_TUNING_PAPER keeps the rules of §3.3 with normals for gradients: \f$\sigma_{s\theta} =
 \beta\f$ normalSpread (Eq. 11), \f$R = \sigma_{sN} = \sigma_{s\theta}\f$, \f$\sigma_{sV} = \sigma_{s\theta}\,\ell\f$,
@@ -100,8 +103,8 @@ hardly smooth.
 
 The constants were chosen on half of the meshes of the module's evaluation (see
 doc/mesh_denoising.md, which also gives the measurements behind them and where they fail: on a
-mesh as coarse as its own detail, as a 1000-face figure, the impulse removal takes the sharpest
-tips for impulses).
+mesh as coarse as its own detail, as a 1000-face figure, under noise of 0.2 edge lengths, the
+passes take away more shape than noise).
 */
 struct CV_EXPORTS_W_SIMPLE TrilateralMeshParams
 {
@@ -555,7 +558,13 @@ units of its deviation under noise), is the largest among its neighbours', and t
 the vertex and its neighbours follow, to 70 % of their energy, the pattern an impulse h at v
 alone causes, \f$h\,((I - A)^2)_{wv} N_v\f$: the neighbours' residuals then have the opposite
 sign of v's, where a vertex on a crease or a ridge has neighbours along it whose residuals have
-its own. The vertex moves by \f$-h N_v\f$ with h fitted to that pattern. Three rounds, each on
+its own. It must also lie on one side of the tangent plane of every neighbour u (the plane of
+u's faces that do not hold v), farther than 2 \f$\hat\nu\f$ local edge lengths: an impulse lies
+off them all, where the tip of a cone or a vertex of a crease lies in the planes of its neighbours
+along the feature lines. Where the estimate across scales (estimateMeshNoise) reads less than
+the fine one, \f$\hat\nu\f$ here is the fine estimate times the square root of their ratio: the
+outliers of a fine residual made mostly of the surface's shape are mostly features. The vertex
+moves by \f$-h N_v\f$ with h fitted to that pattern. Three rounds, each on
 the positions the last left (two impulses side by side are found one after the other). A
 robust estimate of the positions in the sense of an M-estimator with a hard threshold: the
 vertices that fit no smooth surface through their neighbours are replaced by its prediction,
