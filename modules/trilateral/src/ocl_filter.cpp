@@ -44,10 +44,10 @@ UMat upload(const std::vector<float>& v)
     return u;
 }
 
-//! The taps of a Window as device tables: x and y offsets, domain weights.
+//! The taps of a Window as device tables: x and y offsets, log2 of the domain weights.
 struct DeviceTaps
 {
-    UMat dx, dy, weight, cheb;
+    UMat dx, dy, logWeight, cheb;
     std::vector<int> endForRadius;   //!< taps with Chebyshev norm (ring) <= h
 
     explicit DeviceTaps(const Window<float>& w)
@@ -59,7 +59,7 @@ struct DeviceTaps
         {
             x[t] = w.dx[t];
             y[t] = w.outer[t];   // D = 2: the one outer axis is y
-            c[t] = std::exp2(w.logWeight[t]);
+            c[t] = w.logWeight[t];
             h[t] = w.cheb[t];
             endForRadius[(int)w.cheb[t]] = t + 1;
         }
@@ -67,7 +67,7 @@ struct DeviceTaps
             endForRadius[h] = std::max(endForRadius[h], endForRadius[h - 1]);
         dx = upload(x);
         dy = upload(y);
-        weight = upload(c);
+        logWeight = upload(c);
         cheb = upload(h);
     }
 };
@@ -143,11 +143,17 @@ bool oclTrilateralFilter(InputArray srcArr, OutputArray dstArr, const Trilateral
     const Window<float> window = fast ? Window<float>(L, P.sigmaSpace, r, cells) : Window<float>(L, P.sigmaSpace, r);
     const DeviceTaps taps(window);
 
-    // Stage 1: the sums of Eqs. 4-5 over every tap (exact) or ring by ring (fast).
+    // Without missing samples the tap loops skip the validity (as the CPU path does).
+    const int masked = countNonZero(valid) < (int)n ? 1 : 0;
+    const double log2e = 1.4426950408889634074;
+
+    // Stage 1: the sums of Eqs. 4-5 over every tap (exact) or ring by ring (fast), with the CPU
+    // path's factors of the exponent.
     UMat sums = buffer((K + 1) * n, CV_32F);
     sums.setTo(Scalar::all(0));
-    const double S2 = -0.5 / negInvTwoSigma2(P.sigmaGradient, C);
-    const float negInvGrad = (float)negInvTwoSigma2(P.sigmaGradient, C);
+    const float S2 = (float)(-0.5 / negInvTwoSigma2(P.sigmaGradient, C));
+    const float gradScale = (float)(negInvTwoSigma2(P.sigmaGradient, C) * log2e);
+    const float cellScale = (float)(-0.5 * log2e);
     std::vector<FastRing> rings;
     if (fast)
         rings = fastRings(window, cells);
@@ -160,8 +166,8 @@ bool oclTrilateralFilter(InputArray srcArr, OutputArray dstArr, const Trilateral
             ocl::Kernel k = prog.kernel("smooth_taps");
             k.args(ocl::KernelArg::PtrReadOnly(grad), ocl::KernelArg::PtrReadOnly(valid), ocl::KernelArg::PtrReadWrite(sums),
                    ocl::KernelArg::PtrReadOnly(taps.dx), ocl::KernelArg::PtrReadOnly(taps.dy),
-                   ocl::KernelArg::PtrReadOnly(taps.weight), ring.begin, ring.end - ring.begin, W, H,
-                   fast ? (float)S2 : negInvGrad, fast ? 0 : 1);
+                   ocl::KernelArg::PtrReadOnly(taps.logWeight), ring.begin, ring.end - ring.begin, W, H,
+                   fast ? cellScale : gradScale, fast ? 1.0f / S2 : 1.0f, masked);
             if (!run(k, W, H, true))
                 return false;
             continue;
@@ -187,7 +193,7 @@ bool oclTrilateralFilter(InputArray srcArr, OutputArray dstArr, const Trilateral
         ocl::Kernel k = prog.kernel("smooth_moments");
         k.args(ocl::KernelArg::PtrReadOnly(grad), ocl::KernelArg::PtrReadOnly(F), ocl::KernelArg::PtrReadWrite(sums),
                ocl::KernelArg::PtrReadOnly(taps.dx), ocl::KernelArg::PtrReadOnly(taps.dy),
-               ocl::KernelArg::PtrReadOnly(taps.weight), ring.begin, ring.end - ring.begin, W, H, (float)S2);
+               ocl::KernelArg::PtrReadOnly(taps.logWeight), ring.begin, ring.end - ring.begin, W, H, S2);
         if (!run(k, W, H, true))
             return false;
     }
@@ -218,21 +224,14 @@ bool oclTrilateralFilter(InputArray srcArr, OutputArray dstArr, const Trilateral
             for (int level = 1; level <= top; level++)
             {
                 const int d = stages::stackLevelRadius(level, r) - stages::stackLevelRadius(level - 1, r);
-                for (int axis = 0; axis < 2; axis++)
-                {
-                    ocl::Kernel a = prog.kernel("stack_axis");
-                    a.args(ocl::KernelArg::PtrReadOnly(mnA), ocl::KernelArg::PtrReadOnly(mxA), ocl::KernelArg::PtrWriteOnly(mnB),
-                           ocl::KernelArg::PtrWriteOnly(mxB), W, H, d, axis);
-                    if (!run(a, W, H))
-                        return false;
-                    std::swap(mnA, mnB);
-                    std::swap(mxA, mxB);
-                }
-                ocl::Kernel t = prog.kernel("stack_test");
-                t.args(ocl::KernelArg::PtrReadOnly(G), ocl::KernelArg::PtrReadOnly(mnA), ocl::KernelArg::PtrReadOnly(mxA),
-                       ocl::KernelArg::PtrReadWrite(best), W, H, k, level, (float)P.regionThreshold);
-                if (!run(t, W, H))
+                ocl::Kernel a = prog.kernel("stack_level");
+                a.args(ocl::KernelArg::PtrReadOnly(mnA), ocl::KernelArg::PtrReadOnly(mxA), ocl::KernelArg::PtrWriteOnly(mnB),
+                       ocl::KernelArg::PtrWriteOnly(mxB), ocl::KernelArg::PtrReadOnly(G), ocl::KernelArg::PtrReadWrite(best),
+                       W, H, k, d, level, (float)P.regionThreshold);
+                if (!run(a, W, H))
                     return false;
+                std::swap(mnA, mnB);
+                std::swap(mxA, mxB);
             }
         }
     }
@@ -256,9 +255,9 @@ bool oclTrilateralFilter(InputArray srcArr, OutputArray dstArr, const Trilateral
         ocl::Kernel k = prog.kernel("detail");
         k.args(ocl::KernelArg::PtrReadOnly(I), ocl::KernelArg::PtrReadOnly(G), ocl::KernelArg::PtrReadOnly(radius),
                ocl::KernelArg::PtrReadOnly(valid), ocl::KernelArg::PtrWriteOnly(out), ocl::KernelArg::PtrReadOnly(taps.dx),
-               ocl::KernelArg::PtrReadOnly(taps.dy), ocl::KernelArg::PtrReadOnly(taps.weight),
+               ocl::KernelArg::PtrReadOnly(taps.dy), ocl::KernelArg::PtrReadOnly(taps.logWeight),
                ocl::KernelArg::PtrReadOnly(taps.cheb), ocl::KernelArg::PtrReadOnly(end), W, H,
-               (float)negInvTwoSigma2(P.sigmaRange, C));
+               (float)(negInvTwoSigma2(P.sigmaRange, C) * log2e), masked);
         if (!run(k, W, H, true))
             return false;
         ocl::Kernel f = prog.kernel("finish");

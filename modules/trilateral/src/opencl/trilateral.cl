@@ -5,65 +5,54 @@
 // OpenCL kernels of the trilateral filter on 2-D images (ocl_filter.cpp): the stages of the CPU
 // path on planar float buffers, plane p of a field at [p * n, (p + 1) * n), n = rows * cols. The
 // taps come from the host in the CPU path's order, and every sum is taken in the CPU path's
-// order with the same exp() polynomial, so that the two agree to rounding.
+// order with the same fused multiply-adds and the same exp2() polynomial (kernels.simd.hpp), so
+// that the two agree to rounding.
 //
 // Build options: -D C=<channels> -D K=<2 C> (gradient components: d/dx, d/dy per channel).
 
 #pragma OPENCL FP_CONTRACT OFF
 
-// exp(x) for x <= 0: the polynomial of the CPU kernels.
-inline float expNeg(float x)
-{
-    x = x < -87.0f ? -87.0f : x;
-    const float magic = 12582912.0f;
-    const float t = x * 1.44269504088896341f + magic;
-    const float fn = t - magic;
-    const float scale = as_float(as_uint(t + 127.0f) << 23);
-    float r = x - fn * 0.693359375f;
-    r = r - fn * -2.12194440e-4f;
-    float p = 1.9875691500e-4f;
-    p = p * r + 1.3981999507e-3f;
-    p = p * r + 8.3334519073e-3f;
-    p = p * r + 4.1665795894e-2f;
-    p = p * r + 1.6666665459e-1f;
-    p = p * r + 5.0000001201e-1f;
-    return (p * r * r + r + 1.0f) * scale;
-}
-
-// The same for 8 samples at once. The three weighted averages process 8 neighbouring samples per
-// work-item in vectors: a CPU device (PoCL) does not vectorise across work-items around a loop
-// over taps, and a GPU loses nothing.
+// The three weighted averages process 8 neighbouring samples per work-item in vectors: a CPU
+// device (PoCL) does not vectorise across work-items around a loop over taps, and a GPU loses
+// nothing.
 #define VW 8
 typedef float8 floatV;
+typedef int8 intV;
 
-inline floatV expNegV(floatV x)
+// 2^y for y <= 0, the weight c(zeta) exp(-q) of a tap as one exponential of
+// y = log2 c(zeta) - q log2(e): 2^round(y) put into the exponent bits times a degree-4 minimax
+// polynomial of the rest (the CPU kernels' coefficients). Rounding by adding 1.5 * 2^23 leaves
+// round(y) in the low mantissa bits of the sum, whose shift by 23 is then round(y) << 23 (PoCL
+// has no instruction for rint()).
+inline floatV exp2V(floatV y)
 {
-    x = fmax(x, (floatV)(-87.0f));
+    y = select(y, (floatV)(-125.0f), y < -125.0f);
     const floatV magic = (floatV)(12582912.0f);
-    const floatV t = x * 1.44269504088896341f + magic;
-    const floatV fn = t - magic;
-    const floatV scale = as_float8(as_uint8(t + 127.0f) << 23);
-    floatV r = x - fn * 0.693359375f;
-    r = r - fn * -2.12194440e-4f;
-    floatV p = (floatV)(1.9875691500e-4f);
-    p = p * r + 1.3981999507e-3f;
-    p = p * r + 8.3334519073e-3f;
-    p = p * r + 4.1665795894e-2f;
-    p = p * r + 1.6666665459e-1f;
-    p = p * r + 5.0000001201e-1f;
-    return (p * r * r + r + 1.0f) * scale;
+    const floatV t = y + magic;
+    const floatV f = y - (t - magic);
+    floatV p = fma((floatV)(9.5701016527e-03f), f, (floatV)(5.5917862104e-02f));
+    p = fma(p, f, (floatV)(2.4024744850e-01f));
+    p = fma(p, f, (floatV)(6.9312181452e-01f));
+    p = fma(p, f, (floatV)(9.9999926143e-01f));
+    return as_float8(as_int8(p) + (as_int8(t) << 23));
 }
 
 // The 8 values of row `row` (element index of its x = 0) at x = xx0 .. xx0 + 7 of a plane; 0
 // where x is outside the image, so that the sample's validity (also 0 there) cancels the term.
-inline floatV loadV(__global const float* plane, int row, int xx0, int W)
+// `inside`: all 8 are inside (the caller tests it once per tap).
+inline floatV loadV(__global const float* plane, int row, int xx0, int W, bool inside)
 {
-    if (xx0 >= 0 && xx0 + VW <= W)
+    if (inside)
         return vload8(0, plane + row + xx0);
     float t[VW];
     for (int l = 0; l < VW; l++)
         t[l] = xx0 + l >= 0 && xx0 + l < W ? plane[row + xx0 + l] : 0.0f;
     return vload8(0, t);
+}
+
+inline bool insideV(int xx0, int W)
+{
+    return xx0 >= 0 && xx0 + VW <= W;
 }
 
 inline void storeV(floatV v, __global float* plane, int row, int x0, int W)
@@ -119,47 +108,48 @@ __kernel void gradient(__global const float* I, __global const float* valid, __g
 }
 
 // Eqs. 4-5 over the taps [t0, t0 + count): the weights and weighted gradients added to `sums`
-// (K + 1 planes: sum of weights, then the K weighted components). EXACT: the exact filter's
-// range term exp(d2 * negInv); else the fast mode's single-offset cells, exp(-d2 / (2 S2)).
-// Work-item (bx, y) takes the samples x = 8 bx .. 8 bx + 7.
+// (K + 1 planes: sum of weights, then the K weighted components). The weight is
+// 2^((d2 dscale) scale + log2 c): the exact filter's with dscale = 1 (d2 * 1 = d2), the fast
+// mode's single-offset cells with dscale = 1 / S2 and scale = -log2(e) / 2, each as the CPU path
+// rounds it. MASKED: some samples are missing (valid 0). Work-item (bx, y) takes the samples
+// x = 8 bx .. 8 bx + 7.
 __kernel void smooth_taps(__global const float* g, __global const float* valid, __global float* sums,
-                          __global const int* tdx, __global const int* tdy, __global const float* tw,
-                          int t0, int count, int W, int H, float negInvOrS2, int exact)
+                          __global const int* tdx, __global const int* tdy, __global const float* logW,
+                          int t0, int count, int W, int H, float scale, float dscale, int masked)
 {
     const int x0 = get_global_id(0) * VW, y = get_global_id(1);
     if (x0 >= W || y >= H)
         return;
     const int n = W * H, row = y * W;
+    const bool self = insideV(x0, W);
     floatV cen[K], acc[K];
     for (int k = 0; k < K; k++)
     {
-        cen[k] = loadV(g + k * n, row, x0, W);
-        acc[k] = loadV(sums + (k + 1) * n, row, x0, W);
+        cen[k] = loadV(g + k * n, row, x0, W, self);
+        acc[k] = loadV(sums + (k + 1) * n, row, x0, W, self);
     }
-    floatV sumW = loadV(sums, row, x0, W);
-    const float invS2 = 1.0f / negInvOrS2;
+    floatV sumW = loadV(sums, row, x0, W, self);
     for (int t = t0; t < t0 + count; t++)
     {
         const int yy = y + tdy[t];
         if (yy < 0 || yy >= H)
             continue;
         const int nrow = yy * W, xx0 = x0 + tdx[t];
+        const bool in = insideV(xx0, W);
         // The neighbour's gradient is loaded twice (from cache) rather than kept: with several
         // channels K more live vectors spill the registers of a CPU device.
         floatV d2 = (floatV)(0.0f);
         for (int k = 0; k < K; k++)
         {
-            const floatV e = loadV(g + k * n, nrow, xx0, W) - cen[k];
-            d2 += e * e;
+            const floatV e = loadV(g + k * n, nrow, xx0, W, in) - cen[k];
+            d2 = fma(e, e, d2);
         }
-        floatV w;
-        if (exact)
-            w = tw[t] * expNegV(d2 * negInvOrS2) * loadV(valid, nrow, xx0, W);
-        else
-            w = tw[t] * expNegV(-0.5f * d2 * invS2) * loadV(valid, nrow, xx0, W);
+        floatV w = exp2V(fma(d2 * dscale, (floatV)(scale), (floatV)(logW[t])));
+        if (masked || !in)
+            w *= loadV(valid, nrow, xx0, W, in);
         sumW += w;
         for (int k = 0; k < K; k++)
-            acc[k] += w * loadV(g + k * n, nrow, xx0, W);
+            acc[k] = fma(w, loadV(g + k * n, nrow, xx0, W, in), acc[k]);
     }
     storeV(sumW, sums, row, x0, W);
     for (int k = 0; k < K; k++)
@@ -222,47 +212,50 @@ __kernel void moments_normalize(__global float* F, int W, int H, float invVolume
 // isotropic Gaussian around their mean, the expected range weight and weighted gradient. The box's
 // share that exists (plane K + 1) is 0 outside the image.
 __kernel void smooth_moments(__global const float* g, __global const float* F, __global float* sums,
-                             __global const int* tdx, __global const int* tdy, __global const float* tw,
+                             __global const int* tdx, __global const int* tdy, __global const float* logW,
                              int t0, int count, int W, int H, float S2)
 {
     const int x0 = get_global_id(0) * VW, y = get_global_id(1);
     if (x0 >= W || y >= H)
         return;
     const int n = W * H, row = y * W;
+    const bool self = insideV(x0, W);
     floatV cen[K], acc[K];
     for (int k = 0; k < K; k++)
     {
-        cen[k] = loadV(g + k * n, row, x0, W);
-        acc[k] = loadV(sums + (k + 1) * n, row, x0, W);
+        cen[k] = loadV(g + k * n, row, x0, W, self);
+        acc[k] = loadV(sums + (k + 1) * n, row, x0, W, self);
     }
-    floatV sumW = loadV(sums, row, x0, W);
-    const float invK = 1.0f / (float)K;
+    floatV sumW = loadV(sums, row, x0, W, self);
+    const floatV invK = (floatV)(1.0f / (float)K), vS2 = (floatV)(S2);
     for (int t = t0; t < t0 + count; t++)
     {
         const int yy = y + tdy[t];
         if (yy < 0 || yy >= H)
             continue;
         const int nrow = yy * W, xx0 = x0 + tdx[t];
-        floatV mu[K];
+        const bool in = insideV(xx0, W);
         floatV d2 = (floatV)(0.0f), mm = (floatV)(0.0f);
         for (int k = 0; k < K; k++)
         {
-            mu[k] = loadV(F + k * n, nrow, xx0, W);
-            const floatV e = mu[k] - cen[k];
-            d2 += e * e;
-            mm += mu[k] * mu[k];
+            const floatV mu = loadV(F + k * n, nrow, xx0, W, in);
+            const floatV e = mu - cen[k];
+            d2 = fma(e, e, d2);
+            mm = fma(mu, mu, mm);
         }
-        const floatV d = loadV(F + K * n, nrow, xx0, W) - mm;
-        const floatV tau2 = select((floatV)(0.0f), d * invK, d > 0.0f);
-        const floatV inv = 1.0f / (S2 + tau2);
-        const floatV f = S2 * inv;
+        const floatV tau2 = fmax(loadV(F + K * n, nrow, xx0, W, in) - mm, (floatV)(0.0f)) * invK;
+        const floatV inv = 1.0f / (vS2 + tau2);
+        const floatV f = vS2 * inv;
         floatV pw = (floatV)(1.0f);
         for (int k = 1; k < K; k += 2)
-            pw *= f;
-        const floatV e = tw[t] * pw * expNegV(-0.5f * d2 * inv) * loadV(F + (K + 1) * n, nrow, xx0, W);
-        sumW += e;
+            pw = pw * f;
+        floatV w = pw * exp2V(fma(d2 * inv, (floatV)(-0.72134752044448170368f), (floatV)(logW[t])));
+        w = w * loadV(F + (K + 1) * n, nrow, xx0, W, in);
+        sumW += w;
+        // w (f mu + (1 - f) g) = w g + w f (mu - g)
+        const floatV wf = w * f;
         for (int k = 0; k < K; k++)
-            acc[k] += e * (f * mu[k] + (1.0f - f) * cen[k]);
+            acc[k] = fma(wf, loadV(F + k * n, nrow, xx0, W, in) - cen[k], fma(w, cen[k], acc[k]));
     }
     storeV(sumW, sums, row, x0, W);
     for (int k = 0; k < K; k++)
@@ -295,42 +288,31 @@ __kernel void stack_init(__global const float* G, __global const float* valid, _
     mx[i] = ok ? v : -INFINITY;
 }
 
-// Min and max at offsets {-d, 0, +d} along x (axis 1) or y (axis 0), offsets outside ignored.
-__kernel void stack_axis(__global const float* mnIn, __global const float* mxIn, __global float* mnOut,
-                         __global float* mxOut, int W, int H, int d, int axis)
+// Level `level` of the min-max stack of component k from the level below, and Eq. 10 on it with
+// "<=": a sample that fails keeps level - 1. The square of the level below grows by d on each
+// side: min and max over the offsets {-d, 0, +d} along x and y (offsets outside the image
+// ignored), the two separable passes of the CPU path in one.
+__kernel void stack_level(__global const float* mnIn, __global const float* mxIn, __global float* mnOut,
+                          __global float* mxOut, __global const float* G, __global int* best, int W, int H, int k,
+                          int d, int level, float R)
 {
     const int x = get_global_id(0), y = get_global_id(1);
     if (x >= W || y >= H)
         return;
     const int i = y * W + x;
-    const int pos = axis ? x : y, size = axis ? W : H, o = axis ? d : d * W;
-    float a = mnIn[i], b = mxIn[i];
-    if (pos - d >= 0)
+    const int xl = x - d >= 0 ? x - d : x, xr = x + d < W ? x + d : x;
+    const int yl = y - d >= 0 ? y - d : y, yr = y + d < H ? y + d : y;
+    float a = INFINITY, b = -INFINITY;
+    for (int r = 0; r < 3; r++)
     {
-        a = min(a, mnIn[i - o]);
-        b = max(b, mxIn[i - o]);
-    }
-    if (pos + d < size)
-    {
-        a = min(a, mnIn[i + o]);
-        b = max(b, mxIn[i + o]);
+        const int row = (r == 0 ? yl : r == 1 ? y : yr) * W;
+        a = min(a, min(mnIn[row + xl], min(mnIn[row + x], mnIn[row + xr])));
+        b = max(b, max(mxIn[row + xl], max(mxIn[row + x], mxIn[row + xr])));
     }
     mnOut[i] = a;
     mxOut[i] = b;
-}
-
-// Eq. 10 per component with "<=": a sample that fails level `level` keeps level - 1.
-__kernel void stack_test(__global const float* G, __global const float* mn, __global const float* mx,
-                         __global int* best, int W, int H, int k, int level, float R)
-{
-    const int x = get_global_id(0), y = get_global_id(1);
-    if (x >= W || y >= H)
-        return;
-    const int i = y * W + x;
-    if (best[i] < level)
-        return;
     const float v = G[k * W * H + i];
-    if (mx[i] > v + R || mn[i] < v - R)
+    if (best[i] >= level && (b > v + R || a < v - R))
         best[i] = level - 1;
 }
 
@@ -350,26 +332,28 @@ __kernel void region_radius(__global const int* best, __global const float* vali
 // (the host restores the original).
 __kernel void detail(__global const float* I, __global const float* G, __global const int* radius,
                      __global const float* valid, __global float* out, __global const int* tdx, __global const int* tdy,
-                     __global const float* tw, __global const float* tcheb, __global const int* endForRadius,
-                     int W, int H, float negInv)
+                     __global const float* logW, __global const float* tcheb, __global const int* endForRadius,
+                     int W, int H, float scale, int masked)
 {
     const int x0 = get_global_id(0) * VW, y = get_global_id(1);
     if (x0 >= W || y >= H)
         return;
     const int n = W * H, row = y * W;
+    const bool self = insideV(x0, W);
     int rho[VW];
-    int rhoMax = -1;
+    int rhoMax = -1, rhoMin = INT_MAX;
     for (int l = 0; l < VW; l++)
     {
         rho[l] = x0 + l < W ? radius[row + x0 + l] : -1;
         rhoMax = max(rhoMax, rho[l]);
+        rhoMin = min(rhoMin, rho[l]);
     }
     floatV cen[C], gx[C], gy[C], acc[C];
     for (int c = 0; c < C; c++)
     {
-        cen[c] = loadV(I + c * n, row, x0, W);
-        gx[c] = loadV(G + (c * 2) * n, row, x0, W);
-        gy[c] = loadV(G + (c * 2 + 1) * n, row, x0, W);
+        cen[c] = loadV(I + c * n, row, x0, W, self);
+        gx[c] = loadV(G + (c * 2) * n, row, x0, W, self);
+        gy[c] = loadV(G + (c * 2 + 1) * n, row, x0, W, self);
         acc[c] = (floatV)(0.0f);
     }
     if (rhoMax < 0)
@@ -384,33 +368,34 @@ __kernel void detail(__global const float* I, __global const float* G, __global 
     const floatV rad = vload8(0, rf);
     floatV sumW = (floatV)(0.0f);
     const int count = endForRadius[rhoMax];
+    // Taps inside every lane's region need no region test.
+    const int common = rhoMin < 0 ? 0 : endForRadius[rhoMin];
     for (int t = 0; t < count; t++)
     {
         const int yy = y + tdy[t];
         if (yy < 0 || yy >= H)
             continue;
         const int nrow = yy * W, xx0 = x0 + tdx[t];
-        const float zx = (float)tdx[t], zy = (float)tdy[t];
+        const bool in = insideV(xx0, W);
+        const floatV zx = (floatV)((float)tdx[t]), zy = (floatV)((float)tdy[t]);
         // The details are computed twice rather than kept (see smooth_taps).
         floatV d2 = (floatV)(0.0f);
         for (int c = 0; c < C; c++)
         {
-            floatV p = cen[c];
-            p += gx[c] * zx;
-            p += gy[c] * zy;
-            const floatV det = loadV(I + c * n, nrow, xx0, W) - p;
-            d2 += det * det;
+            const floatV p = fma(gy[c], zy, fma(gx[c], zx, cen[c]));
+            const floatV det = loadV(I + c * n, nrow, xx0, W, in) - p;
+            d2 = fma(det, det, d2);
         }
-        floatV w = tw[t] * expNegV(d2 * negInv);
-        w = select((floatV)(0.0f), w, rad >= tcheb[t]);
-        w *= loadV(valid, nrow, xx0, W);
+        floatV w = exp2V(fma(d2, (floatV)(scale), (floatV)(logW[t])));
+        if (t >= common)
+            w = select((floatV)(0.0f), w, rad >= tcheb[t]);
+        if (masked || !in)
+            w *= loadV(valid, nrow, xx0, W, in);
         sumW += w;
         for (int c = 0; c < C; c++)
         {
-            floatV p = cen[c];
-            p += gx[c] * zx;
-            p += gy[c] * zy;
-            acc[c] += w * (loadV(I + c * n, nrow, xx0, W) - p);
+            const floatV p = fma(gy[c], zy, fma(gx[c], zx, cen[c]));
+            acc[c] = fma(w, loadV(I + c * n, nrow, xx0, W, in) - p, acc[c]);
         }
     }
     for (int c = 0; c < C; c++)
