@@ -15,6 +15,8 @@
 // The three weighted averages process 8 neighbouring samples per work-item in vectors: a CPU
 // device (PoCL) does not vectorise across work-items around a loop over taps, and a GPU loses
 // nothing.
+// The loops over channels and components are unrolled (#pragma unroll) so that their arrays
+// live in registers: PoCL leaves them on the stack otherwise.
 #define VW 8
 typedef float8 floatV;
 typedef int8 intV;
@@ -76,8 +78,10 @@ __kernel void prepare(__global const float* src, __global float* I, __global flo
         return;
     const int n = W * H, i = y * W + x;
     bool ok = true;
+    #pragma unroll
     for (int c = 0; c < C; c++)
         ok = ok && isfinite(src[i * C + c]);
+    #pragma unroll
     for (int c = 0; c < C; c++)
         I[c * n + i] = ok ? src[i * C + c] : 0.0f;
     valid[i] = ok ? 1.0f : 0.0f;
@@ -93,6 +97,7 @@ __kernel void gradient(__global const float* I, __global const float* valid, __g
     const bool self = valid[i] != 0.0f;
     const bool fx = x + 1 < W && valid[i + 1] != 0.0f, bx = x > 0 && valid[i - 1] != 0.0f;
     const bool fy = y + 1 < H && valid[i + W] != 0.0f, by = y > 0 && valid[i - W] != 0.0f;
+    #pragma unroll
     for (int c = 0; c < C; c++)
     {
         __global const float* p = I + c * n;
@@ -123,6 +128,7 @@ __kernel void smooth_taps(__global const float* g, __global const float* valid, 
     const int n = W * H, row = y * W;
     const bool self = insideV(x0, W);
     floatV cen[K], acc[K];
+    #pragma unroll
     for (int k = 0; k < K; k++)
     {
         cen[k] = loadV(g + k * n, row, x0, W, self);
@@ -139,6 +145,7 @@ __kernel void smooth_taps(__global const float* g, __global const float* valid, 
         // The neighbour's gradient is loaded twice (from cache) rather than kept: with several
         // channels K more live vectors spill the registers of a CPU device.
         floatV d2 = (floatV)(0.0f);
+        #pragma unroll
         for (int k = 0; k < K; k++)
         {
             const floatV e = loadV(g + k * n, nrow, xx0, W, in) - cen[k];
@@ -148,10 +155,12 @@ __kernel void smooth_taps(__global const float* g, __global const float* valid, 
         if (masked || !in)
             w *= loadV(valid, nrow, xx0, W, in);
         sumW += w;
+        #pragma unroll
         for (int k = 0; k < K; k++)
             acc[k] = fma(w, loadV(g + k * n, nrow, xx0, W, in), acc[k]);
     }
     storeV(sumW, sums, row, x0, W);
+    #pragma unroll
     for (int k = 0; k < K; k++)
         storeV(acc[k], sums + (k + 1) * n, row, x0, W);
 }
@@ -165,6 +174,7 @@ __kernel void moments_init(__global const float* g, __global const float* valid,
     const int n = W * H, i = y * W + x;
     const float v = valid[i];
     float m2 = 0.0f;
+    #pragma unroll
     for (int k = 0; k < K; k++)
     {
         const float gk = g[k * n + i];
@@ -221,6 +231,7 @@ __kernel void smooth_moments(__global const float* g, __global const float* F, _
     const int n = W * H, row = y * W;
     const bool self = insideV(x0, W);
     floatV cen[K], acc[K];
+    #pragma unroll
     for (int k = 0; k < K; k++)
     {
         cen[k] = loadV(g + k * n, row, x0, W, self);
@@ -236,6 +247,7 @@ __kernel void smooth_moments(__global const float* g, __global const float* F, _
         const int nrow = yy * W, xx0 = x0 + tdx[t];
         const bool in = insideV(xx0, W);
         floatV d2 = (floatV)(0.0f), mm = (floatV)(0.0f);
+        #pragma unroll
         for (int k = 0; k < K; k++)
         {
             const floatV mu = loadV(F + k * n, nrow, xx0, W, in);
@@ -247,6 +259,7 @@ __kernel void smooth_moments(__global const float* g, __global const float* F, _
         const floatV inv = 1.0f / (vS2 + tau2);
         const floatV f = vS2 * inv;
         floatV pw = (floatV)(1.0f);
+        #pragma unroll
         for (int k = 1; k < K; k += 2)
             pw = pw * f;
         floatV w = pw * exp2V(fma(d2 * inv, (floatV)(-0.72134752044448170368f), (floatV)(logW[t])));
@@ -254,10 +267,12 @@ __kernel void smooth_moments(__global const float* g, __global const float* F, _
         sumW += w;
         // w (f mu + (1 - f) g) = w g + w f (mu - g)
         const floatV wf = w * f;
+        #pragma unroll
         for (int k = 0; k < K; k++)
             acc[k] = fma(wf, loadV(F + k * n, nrow, xx0, W, in) - cen[k], fma(w, cen[k], acc[k]));
     }
     storeV(sumW, sums, row, x0, W);
+    #pragma unroll
     for (int k = 0; k < K; k++)
         storeV(acc[k], sums + (k + 1) * n, row, x0, W);
 }
@@ -270,6 +285,7 @@ __kernel void smooth_finish(__global const float* sums, __global const float* va
         return;
     const int n = W * H, i = y * W + x;
     const bool ok = valid[i] != 0.0f;
+    #pragma unroll
     for (int k = 0; k < K; k++)
         G[k * n + i] = ok ? sums[(k + 1) * n + i] / sums[i] : 0.0f;
 }
@@ -349,6 +365,7 @@ __kernel void detail(__global const float* I, __global const float* G, __global 
         rhoMin = min(rhoMin, rho[l]);
     }
     floatV cen[C], gx[C], gy[C], acc[C];
+    #pragma unroll
     for (int c = 0; c < C; c++)
     {
         cen[c] = loadV(I + c * n, row, x0, W, self);
@@ -358,6 +375,7 @@ __kernel void detail(__global const float* I, __global const float* G, __global 
     }
     if (rhoMax < 0)
     {
+        #pragma unroll
         for (int c = 0; c < C; c++)
             storeV(cen[c], out + c * n, row, x0, W);
         return;
@@ -380,6 +398,7 @@ __kernel void detail(__global const float* I, __global const float* G, __global 
         const floatV zx = (floatV)((float)tdx[t]), zy = (floatV)((float)tdy[t]);
         // The details are computed twice rather than kept (see smooth_taps).
         floatV d2 = (floatV)(0.0f);
+        #pragma unroll
         for (int c = 0; c < C; c++)
         {
             const floatV p = fma(gy[c], zy, fma(gx[c], zx, cen[c]));
@@ -392,12 +411,14 @@ __kernel void detail(__global const float* I, __global const float* G, __global 
         if (masked || !in)
             w *= loadV(valid, nrow, xx0, W, in);
         sumW += w;
+        #pragma unroll
         for (int c = 0; c < C; c++)
         {
             const floatV p = fma(gy[c], zy, fma(gx[c], zx, cen[c]));
             acc[c] = fma(w, loadV(I + c * n, nrow, xx0, W, in) - p, acc[c]);
         }
     }
+    #pragma unroll
     for (int c = 0; c < C; c++)
     {
         // Missing samples (radius -1) have no weight: they keep their value.
@@ -415,6 +436,7 @@ __kernel void finish(__global const float* out, __global const float* valid, __g
         return;
     const int n = W * H, i = y * W + x;
     const bool ok = valid[i] != 0.0f;
+    #pragma unroll
     for (int c = 0; c < C; c++)
         dst[i * C + c] = ok ? out[c * n + i] : src[i * C + c];
 }
