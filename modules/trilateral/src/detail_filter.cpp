@@ -14,15 +14,13 @@ namespace trilateral {
 namespace impl {
 
 template<typename WT>
-void filterDetailField(const Layout& L, const Field<WT>& src, const Field<WT>& gtheta, const Field<WT>& radius,
-                       const Field<WT>& valid, double sigmaSpace, double sigmaRange, int windowRadius,
-                       Field<WT>& out)
+void filterDetailOverWindow(const Layout& L, const Field<WT>& src, const Field<WT>& gtheta, const Field<WT>& radius,
+                            const Field<WT>& valid, const Window<WT>& window, double sigmaRange, Field<WT>& out)
 {
     const int C = src.components, D = L.ndims, W = L.width();
     const size_t n = L.total;
     CV_Assert(gtheta.components == C * D && radius.components == 1);
     out.create(C, n);
-    const Window<WT> window(L, sigmaSpace, windowRadius);
     const WT scale = (WT)(negInvTwoSigma2(sigmaRange, C) * 1.4426950408889634074);   // log2(e)
 
     forEachChunk(L, window, [&](size_t line, int x0, int x1, const LineTaps<WT>& taps) {
@@ -46,12 +44,26 @@ void filterDetailField(const Layout& L, const Field<WT>& src, const Field<WT>& g
         a.width = W;
         a.x0 = x0;
         a.x1 = x1;
-        a.taps = taps.row(taps.endForRadius[std::min(hmax, windowRadius)]);
+        a.taps = taps.row(taps.endForRadius[std::min(hmax, window.radius)]);
         a.rangeScale = scale;
         kernels::filterDetailRow(a);
     });
 }
 
+template<typename WT>
+void filterDetailField(const Layout& L, const Field<WT>& src, const Field<WT>& gtheta, const Field<WT>& radius,
+                       const Field<WT>& valid, double sigmaSpace, double sigmaRange, int windowRadius,
+                       Field<WT>& out)
+{
+    filterDetailOverWindow(L, src, gtheta, radius, valid, Window<WT>(L, sigmaSpace, windowRadius), sigmaRange, out);
+}
+
+template void filterDetailOverWindow<float>(const Layout&, const Field<float>&, const Field<float>&,
+                                            const Field<float>&, const Field<float>&, const Window<float>&, double,
+                                            Field<float>&);
+template void filterDetailOverWindow<double>(const Layout&, const Field<double>&, const Field<double>&,
+                                             const Field<double>&, const Field<double>&, const Window<double>&, double,
+                                             Field<double>&);
 template void filterDetailField<float>(const Layout&, const Field<float>&, const Field<float>&, const Field<float>&,
                                        const Field<float>&, double, double, int, Field<float>&);
 template void filterDetailField<double>(const Layout&, const Field<double>&, const Field<double>&, const Field<double>&,

@@ -331,7 +331,7 @@ template<typename WT>
 void accumulateRing(const Layout& L, const Field<WT>& grad, const Field<WT>& F, const Field<WT>& valid,
                     const Window<WT>& w, const FastRing& ring, WT S2, Field<WT>& acc)
 {
-    const int K = grad.components, D = L.ndims, W = L.width();
+    const int K = grad.components, W = L.width();
     const size_t n = L.total;
     const int chunks = (W + kChunk - 1) / kChunk;
     const bool moments = !F.empty();
@@ -350,13 +350,7 @@ void accumulateRing(const Layout& L, const Field<WT>& grad, const Field<WT>& F, 
                 delta.clear(); dx.clear(); logWeight.clear();
                 for (int t = ring.begin; t < ring.end; t++)
                 {
-                    bool inside = true;
-                    for (int a = 0; a < D - 1 && inside; a++)
-                    {
-                        const int c = coords[a] + w.outer[(size_t)t * (D - 1) + a];
-                        inside = c >= 0 && c < L.size[a];
-                    }
-                    if (!inside)
+                    if (!w.reaches(t, coords, L))
                         continue;
                     delta.push_back(w.delta[t]);
                     dx.push_back(w.dx[t]);
@@ -442,37 +436,8 @@ void filterDetailFieldFast(const Layout& L, const Field<WT>& src, const Field<WT
                            const Field<WT>& valid, double sigmaSpace, double sigmaRange, int windowRadius,
                            Field<WT>& out)
 {
-    const int C = src.components, D = L.ndims, W = L.width();
-    const size_t n = L.total;
-    CV_Assert(gtheta.components == C * D && radius.components == 1);
-    out.create(C, n);
-    const Window<WT> window(L, sigmaSpace, windowRadius, FastCells::defaults());
-    const WT scale = (WT)(negInvTwoSigma2(sigmaRange, C) * 1.4426950408889634074);   // log2(e)
-
-    forEachChunk(L, window, [&](size_t line, int x0, int x1, const LineTaps<WT>& taps) {
-        const ptrdiff_t lineStart = (ptrdiff_t)(line * W);
-        int hmax = -1;
-        for (int x = x0; x < x1; x++)
-            hmax = std::max(hmax, (int)radius.data[lineStart + x]);
-        if (hmax < 0)
-            return;
-        kernels::DetailRowArgs<WT> a;
-        a.src = src.data;
-        a.grad = gtheta.data;
-        a.radius = radius.data;
-        a.out = out.data;
-        a.valid = valid.empty() ? nullptr : valid.data;
-        a.total = n;
-        a.lineStart = lineStart;
-        a.C = C;
-        a.D = D;
-        a.width = W;
-        a.x0 = x0;
-        a.x1 = x1;
-        a.taps = taps.row(taps.endForRadius[std::min(hmax, windowRadius)]);
-        a.rangeScale = scale;
-        kernels::filterDetailRow(a);
-    });
+    filterDetailOverWindow(L, src, gtheta, radius, valid, Window<WT>(L, sigmaSpace, windowRadius, FastCells::defaults()),
+                           sigmaRange, out);
 }
 
 #define TRILATERAL_INSTANTIATE_FAST(WT) \

@@ -73,6 +73,11 @@ template<typename WT>
 void filterDetailField(const Layout& L, const Field<WT>& src, const Field<WT>& gtheta, const Field<WT>& radius,
                        const Field<WT>& valid, double sigmaSpace, double sigmaRange, int windowRadius,
                        Field<WT>& out);
+template<typename WT> struct Window;
+/** filterDetailField over the taps of `window`: the exact filter's, or the fast mode's cells. */
+template<typename WT>
+void filterDetailOverWindow(const Layout& L, const Field<WT>& src, const Field<WT>& gtheta, const Field<WT>& radius,
+                            const Field<WT>& valid, const Window<WT>& window, double sigmaRange, Field<WT>& out);
 
 // parameters.cpp
 /** §3.3 and the noise floors from the measured statistics; see TrilateralParams. */

@@ -118,13 +118,7 @@ void LineTaps<WT>::select(const Window<WT>& w, const Layout& L, size_t line)
     endForRadius.assign(w.radius + 1, 0);
     for (int t = 0; t < w.count(); t++)
     {
-        bool inside = true;
-        for (int a = 0; a < D - 1 && inside; a++)
-        {
-            const int c = coords[a] + w.outer[(size_t)t * (D - 1) + a];
-            inside = c >= 0 && c < L.size[a];
-        }
-        if (!inside)
+        if (!w.reaches(t, coords, L))
             continue;
         delta.push_back(w.delta[t]);
         dx.push_back(w.dx[t]);

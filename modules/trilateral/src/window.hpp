@@ -36,6 +36,17 @@ struct Window
     //! The cells of the fast mode instead of every sample (fast_filter.cpp).
     Window(const Layout& L, double sigma, int radius, const FastCells& cells);
     int count() const { return (int)delta.size(); }
+    //! Whether tap t stays inside the signal along the outer axes from the line at `coords`.
+    bool reaches(int t, const int* coords, const Layout& L) const
+    {
+        for (int a = 0; a < D - 1; a++)
+        {
+            const int c = coords[a] + outer[(size_t)t * (D - 1) + a];
+            if (c < 0 || c >= L.size[a])
+                return false;
+        }
+        return true;
+    }
 };
 
 /** The taps of a Window that stay inside the signal along the outer axes for one line. */

@@ -6,6 +6,7 @@
 // samples) and stays close to the exact result where it approximates it.
 
 #include "test_precomp.hpp"
+#include "test_signal_common.hpp"
 
 #include <iostream>
 
@@ -16,41 +17,6 @@ const int kNoiseAware = TRILATERAL_TUNING_NOISE_AWARE;
 void fastFilter(const Mat& src, Mat& dst, double sigma)
 {
     trilateralFilter(src, dst, sigma, 0.15, kNoiseAware, true);
-}
-
-double maxAbsDiff(const Mat& a, const Mat& b)
-{
-    Mat da, db;
-    a.convertTo(da, CV_64F);
-    b.convertTo(db, CV_64F);
-    const int n = (int)(a.total() * a.channels());
-    return cv::norm(Mat(1, n, CV_64F, da.data), Mat(1, n, CV_64F, db.data), NORM_INF);
-}
-
-double rmse(const Mat& a, const Mat& b)
-{
-    return cv::norm(a, b, NORM_L2) / std::sqrt((double)(a.total() * a.channels()));
-}
-
-Mat linearSignal(const std::vector<int>& sizes, int depth, const std::vector<double>& slope, double offset)
-{
-    Mat m((int)sizes.size(), sizes.data(), CV_64F);
-    std::vector<int> idx(sizes.size(), 0);
-    for (size_t i = 0; i < m.total(); i++)
-    {
-        size_t r = i;
-        double v = offset;
-        for (int a = (int)sizes.size() - 1; a >= 0; a--)
-        {
-            idx[a] = (int)(r % sizes[a]);
-            r /= sizes[a];
-            v += slope[a] * idx[a];
-        }
-        m.ptr<double>()[i] = v;
-    }
-    Mat out;
-    m.convertTo(out, depth);
-    return out;
 }
 
 //! Tilted planes with steps between them (values in [0, 1]) and a noisy copy.

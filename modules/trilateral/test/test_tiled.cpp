@@ -6,29 +6,9 @@
 // at the border, tiles across the work chunks of a line, N-D signals, missing samples, both modes.
 
 #include "test_precomp.hpp"
+#include "test_signal_common.hpp"
 
 namespace opencv_test { namespace {
-
-//! Largest absolute difference over all channels (NaN == NaN counts as equal).
-double maxAbsDiff(const Mat& a, const Mat& b)
-{
-    CV_Assert(a.type() == b.type() && a.total() == b.total());
-    Mat da, db;
-    a.convertTo(da, CV_64F);
-    b.convertTo(db, CV_64F);
-    const double* p = da.ptr<double>();
-    const double* q = db.ptr<double>();
-    double m = 0;
-    for (size_t i = 0; i < da.total() * da.channels(); i++)
-    {
-        if (cvIsNaN(p[i]) && cvIsNaN(q[i]))
-            continue;
-        if (p[i] == q[i])   // equal infinities too
-            continue;
-        m = std::max(m, cvIsNaN(p[i] - q[i]) ? HUGE_VAL : std::abs(p[i] - q[i]));
-    }
-    return m;
-}
 
 /** Tilted planes with steps between them, plus noise: the regions take every size, so every
 stage's reach is exercised. Values in [0, 1], times 255 for integer depths. */

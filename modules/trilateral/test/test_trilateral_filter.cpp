@@ -5,45 +5,9 @@
 // Properties of the trilateral filter that the paper claims or that users rely on.
 
 #include "test_precomp.hpp"
+#include "test_signal_common.hpp"
 
 namespace opencv_test { namespace {
-
-double maxAbsDiff(const Mat& a, const Mat& b)
-{
-    CV_Assert(a.type() == b.type() && a.total() == b.total());
-    Mat da, db;
-    a.convertTo(da, CV_64F);
-    b.convertTo(db, CV_64F);
-    const int n = (int)(a.total() * a.channels());
-    return cv::norm(Mat(1, n, CV_64F, da.data), Mat(1, n, CV_64F, db.data), NORM_INF);
-}
-
-double rmse(const Mat& a, const Mat& b)
-{
-    return cv::norm(a, b, NORM_L2) / std::sqrt((double)(a.total() * a.channels()));
-}
-
-//! A linear function of the coordinates: v = offset + sum_a slope[a] * coord[a] (axis 0 outermost).
-Mat linearSignal(const std::vector<int>& sizes, int depth, const std::vector<double>& slope, double offset)
-{
-    Mat m((int)sizes.size(), sizes.data(), CV_64F);
-    std::vector<int> idx(sizes.size(), 0);
-    for (size_t i = 0; i < m.total(); i++)
-    {
-        size_t r = i;
-        double v = offset;
-        for (int a = (int)sizes.size() - 1; a >= 0; a--)
-        {
-            idx[a] = (int)(r % sizes[a]);
-            r /= sizes[a];
-            v += slope[a] * idx[a];
-        }
-        m.ptr<double>()[i] = v;
-    }
-    Mat out;
-    m.convertTo(out, depth);
-    return out;
-}
 
 // The 1-D test signal of Fig. 5's kind: ramps of slope 0.04, a ridge, a corner, a valley and steps.
 Mat piecewiseLinear1D()
