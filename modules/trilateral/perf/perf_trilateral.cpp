@@ -62,7 +62,26 @@ void expectDenoised(const Scene& s, const Mat& dst)
 }
 
 typedef tuple<Size, MatType, double> Size_Type_Sigma;
-typedef TestBaseWithParam<Size_Type_Sigma> TrilateralVsBilateral;
+//! The trilateral filter, exact or fast, against cv::bilateralFilter on the same scenes.
+class TrilateralVsBilateral : public TestBaseWithParam<Size_Type_Sigma>
+{
+protected:
+    void timeTrilateral(bool fast)
+    {
+        const Size size = get<0>(GetParam());
+        const int type = get<1>(GetParam());
+        const double sigma = get<2>(GetParam());
+        const Scene scene = makeScene(size, type);
+        Mat dst(size, type);
+
+        declare.in(scene.noisy).out(dst);
+
+        TEST_CYCLE() cv::trilateral::trilateralFilter(scene.noisy, dst, sigma, 0.15, TRILATERAL_TUNING_NOISE_AWARE, fast);
+
+        expectDenoised(scene, dst);
+        SANITY_CHECK_NOTHING();
+    }
+};
 
 // VGA, 720p and 1080p, and XGA (1024x768): the size of the figures in README.md.
 #define TRILATERAL_PERF_PARAMS Combine(Values(szVGA, szXGA, sz720p, sz1080p), \
@@ -71,35 +90,13 @@ typedef TestBaseWithParam<Size_Type_Sigma> TrilateralVsBilateral;
 
 PERF_TEST_P(TrilateralVsBilateral, trilateralFilter, TRILATERAL_PERF_PARAMS)
 {
-    const Size size = get<0>(GetParam());
-    const int type = get<1>(GetParam());
-    const double sigma = get<2>(GetParam());
-    const Scene scene = makeScene(size, type);
-    Mat dst(size, type);
-
-    declare.in(scene.noisy).out(dst);
-
-    TEST_CYCLE() cv::trilateral::trilateralFilter(scene.noisy, dst, sigma);
-
-    expectDenoised(scene, dst);
-    SANITY_CHECK_NOTHING();
+    timeTrilateral(false);
 }
 
 // The fast mode (TrilateralFilter::setFast) on the same scenes.
 PERF_TEST_P(TrilateralVsBilateral, trilateralFilterFast, TRILATERAL_PERF_PARAMS)
 {
-    const Size size = get<0>(GetParam());
-    const int type = get<1>(GetParam());
-    const double sigma = get<2>(GetParam());
-    const Scene scene = makeScene(size, type);
-    Mat dst(size, type);
-
-    declare.in(scene.noisy).out(dst);
-
-    TEST_CYCLE() cv::trilateral::trilateralFilter(scene.noisy, dst, sigma, 0.15, TRILATERAL_TUNING_NOISE_AWARE, true);
-
-    expectDenoised(scene, dst);
-    SANITY_CHECK_NOTHING();
+    timeTrilateral(true);
 }
 
 PERF_TEST_P(TrilateralVsBilateral, bilateralFilter, TRILATERAL_PERF_PARAMS)

@@ -112,6 +112,29 @@ __kernel void gradient(__global const float* I, __global const float* valid, __g
     }
 }
 
+// The gradient of samples x0 .. x0 + 7 of a row and their running sums of Eqs. 4-5 (sum of
+// weights, then the K weighted components), which the tap kernels add to ring by ring.
+inline void loadSums(__global const float* g, __global const float* sums, int n, int row, int x0, int W,
+                     floatV* cen, floatV* acc, floatV* sumW)
+{
+    const bool self = insideV(x0, W);
+    #pragma unroll
+    for (int k = 0; k < K; k++)
+    {
+        cen[k] = loadV(g + k * n, row, x0, W, self);
+        acc[k] = loadV(sums + (k + 1) * n, row, x0, W, self);
+    }
+    *sumW = loadV(sums, row, x0, W, self);
+}
+
+inline void storeSums(__global float* sums, int n, int row, int x0, int W, const floatV* acc, floatV sumW)
+{
+    storeV(sumW, sums, row, x0, W);
+    #pragma unroll
+    for (int k = 0; k < K; k++)
+        storeV(acc[k], sums + (k + 1) * n, row, x0, W);
+}
+
 // Eqs. 4-5 over the taps [t0, t0 + count): the weights and weighted gradients added to `sums`
 // (K + 1 planes: sum of weights, then the K weighted components). The weight is
 // 2^((d2 dscale) scale + log2 c): the exact filter's with dscale = 1 (d2 * 1 = d2), the fast
@@ -126,15 +149,8 @@ __kernel void smooth_taps(__global const float* g, __global const float* valid, 
     if (x0 >= W || y >= H)
         return;
     const int n = W * H, row = y * W;
-    const bool self = insideV(x0, W);
-    floatV cen[K], acc[K];
-    #pragma unroll
-    for (int k = 0; k < K; k++)
-    {
-        cen[k] = loadV(g + k * n, row, x0, W, self);
-        acc[k] = loadV(sums + (k + 1) * n, row, x0, W, self);
-    }
-    floatV sumW = loadV(sums, row, x0, W, self);
+    floatV cen[K], acc[K], sumW;
+    loadSums(g, sums, n, row, x0, W, cen, acc, &sumW);
     for (int t = t0; t < t0 + count; t++)
     {
         const int yy = y + tdy[t];
@@ -159,10 +175,7 @@ __kernel void smooth_taps(__global const float* g, __global const float* valid, 
         for (int k = 0; k < K; k++)
             acc[k] = fma(w, loadV(g + k * n, nrow, xx0, W, in), acc[k]);
     }
-    storeV(sumW, sums, row, x0, W);
-    #pragma unroll
-    for (int k = 0; k < K; k++)
-        storeV(acc[k], sums + (k + 1) * n, row, x0, W);
+    storeSums(sums, n, row, x0, W, acc, sumW);
 }
 
 // The fast mode's box moments: planes v g_k, v |g|^2, v before the box sums.
@@ -229,15 +242,8 @@ __kernel void smooth_moments(__global const float* g, __global const float* F, _
     if (x0 >= W || y >= H)
         return;
     const int n = W * H, row = y * W;
-    const bool self = insideV(x0, W);
-    floatV cen[K], acc[K];
-    #pragma unroll
-    for (int k = 0; k < K; k++)
-    {
-        cen[k] = loadV(g + k * n, row, x0, W, self);
-        acc[k] = loadV(sums + (k + 1) * n, row, x0, W, self);
-    }
-    floatV sumW = loadV(sums, row, x0, W, self);
+    floatV cen[K], acc[K], sumW;
+    loadSums(g, sums, n, row, x0, W, cen, acc, &sumW);
     const floatV invK = (floatV)(1.0f / (float)K), vS2 = (floatV)(S2);
     for (int t = t0; t < t0 + count; t++)
     {
@@ -271,10 +277,7 @@ __kernel void smooth_moments(__global const float* g, __global const float* F, _
         for (int k = 0; k < K; k++)
             acc[k] = fma(wf, loadV(F + k * n, nrow, xx0, W, in) - cen[k], fma(w, cen[k], acc[k]));
     }
-    storeV(sumW, sums, row, x0, W);
-    #pragma unroll
-    for (int k = 0; k < K; k++)
-        storeV(acc[k], sums + (k + 1) * n, row, x0, W);
+    storeSums(sums, n, row, x0, W, acc, sumW);
 }
 
 // G_theta = weighted gradient / sum of weights; 0 at missing samples.
