@@ -99,6 +99,7 @@ TEST(Trilateral_OpenCL, exact_matches_cpu)
     expectAgrees(scene(Size(90, 70), 3, 2), 3.0, false);
     expectAgrees(scene(Size(64, 48), 2, 3), 1.5, false);
     expectAgrees(scene(Size(40, 30), 4, 4), 2.0, false);
+    expectAgrees(scene(Size(6, 45), 1, 12), 2.0, false);    // every vector of a row partial
 }
 
 TEST(Trilateral_OpenCL, fast_matches_cpu)
@@ -106,6 +107,7 @@ TEST(Trilateral_OpenCL, fast_matches_cpu)
     TRILATERAL_REQUIRE_OPENCL();
     expectAgrees(scene(Size(157, 101), 1, 5), 6.0, true);   // three rings of box cells
     expectAgrees(scene(Size(120, 90), 3, 6), 4.0, true);
+    expectAgrees(scene(Size(5, 60), 2, 13), 3.0, true);
 }
 
 TEST(Trilateral_OpenCL, integer_depths_and_missing_samples)
