@@ -206,7 +206,10 @@ int scaling(const sample::ArgParser& parser)
         const cv::Mat src = scene(size, 1);
         cv::Mat dst(size, CV_32FC1);
         const double px = (double)size.area();
-        // Interleaved runs with one and all threads, so that a change of load hits both.
+        // One untimed call first: the first call of a process also starts the thread pool and
+        // touches fresh heap pages. Then interleaved runs with one and all threads, so that a
+        // change of load hits both.
+        cv::trilateral::trilateralFilter(src, dst, sigma);
         std::vector<double> t1, tn, c1;
         for (int i = 0; i < repeat; i++)
         {
