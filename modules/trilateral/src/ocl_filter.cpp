@@ -155,6 +155,7 @@ bool oclTrilateralFilter(InputArray srcArr, OutputArray dstArr, const Trilateral
     const float gradScale = (float)(negInvTwoSigma2(P.sigmaGradient, C) * log2e);
     const float cellScale = (float)(-0.5 * log2e);
     std::vector<FastRing> rings;
+    UMat F0, FY, FB;   // the moments, their box along y, and along both axes (the fast mode's rings)
     if (fast)
         rings = fastRings(window, cells);
     else
@@ -172,20 +173,27 @@ bool oclTrilateralFilter(InputArray srcArr, OutputArray dstArr, const Trilateral
                 return false;
             continue;
         }
-        UMat F = buffer((K + 2) * n, CV_32F), T = buffer((K + 2) * n, CV_32F);
-        ocl::Kernel init = prog.kernel("moments_init");
-        init.args(ocl::KernelArg::PtrReadOnly(grad), ocl::KernelArg::PtrReadOnly(valid), ocl::KernelArg::PtrWriteOnly(F), W, H);
-        if (!run(init, W, H))
-            return false;
-        // As the CPU path: the box along y, then along x.
+        // As the CPU path: the box along y, then along x, of the moments of the gradient.
+        if (F0.empty())
+        {
+            F0 = buffer((K + 2) * n, CV_32F);
+            FY = buffer((K + 2) * n, CV_32F);
+            FB = buffer((K + 2) * n, CV_32F);
+            ocl::Kernel init = prog.kernel("moments_init");
+            init.args(ocl::KernelArg::PtrReadOnly(grad), ocl::KernelArg::PtrReadOnly(valid), ocl::KernelArg::PtrWriteOnly(F0),
+                      W, H);
+            if (!run(init, W, H))
+                return false;
+        }
         for (int axis = 0; axis < 2; axis++)
         {
             ocl::Kernel b = prog.kernel("box_sum");
-            b.args(ocl::KernelArg::PtrReadOnly(F), ocl::KernelArg::PtrWriteOnly(T), W, H, K + 2, ring.box / 2, axis);
-            if (!run(b, W, H))
+            b.args(ocl::KernelArg::PtrReadOnly(axis ? FY : F0), ocl::KernelArg::PtrWriteOnly(axis ? FB : FY), W, H,
+                   ring.box / 2, axis);
+            if (!run(b, W, H, true))
                 return false;
-            std::swap(F, T);
         }
+        UMat& F = FB;
         ocl::Kernel norm = prog.kernel("moments_normalize");
         norm.args(ocl::KernelArg::PtrReadWrite(F), W, H, (float)(1.0 / ((double)ring.box * ring.box)));
         if (!run(norm, W, H))
@@ -228,7 +236,7 @@ bool oclTrilateralFilter(InputArray srcArr, OutputArray dstArr, const Trilateral
                 a.args(ocl::KernelArg::PtrReadOnly(mnA), ocl::KernelArg::PtrReadOnly(mxA), ocl::KernelArg::PtrWriteOnly(mnB),
                        ocl::KernelArg::PtrWriteOnly(mxB), ocl::KernelArg::PtrReadOnly(G), ocl::KernelArg::PtrReadWrite(best),
                        W, H, k, d, level, (float)P.regionThreshold);
-                if (!run(a, W, H))
+                if (!run(a, W, H, true))
                     return false;
                 std::swap(mnA, mnB);
                 std::swap(mxA, mxB);

@@ -199,22 +199,42 @@ __kernel void moments_init(__global const float* g, __global const float* valid,
 }
 
 // Sums over [-h, h] along x (axis 1) or y (axis 0), clipped to the image, in the order of the
-// offsets; `planes` planes.
-__kernel void box_sum(__global const float* in, __global float* out, int W, int H, int planes, int h, int axis)
+// offsets (an offset outside adds 0, which leaves a sum unchanged), of the K + 2 planes of the
+// moments; 8 samples along x per work-item.
+__kernel void box_sum(__global const float* in, __global float* out, int W, int H, int h, int axis)
 {
-    const int x = get_global_id(0), y = get_global_id(1);
-    if (x >= W || y >= H)
+    const int x0 = get_global_id(0) * VW, y = get_global_id(1);
+    if (x0 >= W || y >= H)
         return;
-    const int n = W * H, i = y * W + x;
-    const int pos = axis ? x : y, size = axis ? W : H, step = axis ? 1 : W;
-    const int lo = max(-h, -pos), hi = min(h, size - 1 - pos);
-    for (int p = 0; p < planes; p++)
+    const int n = W * H, row = y * W;
+    floatV acc[K + 2];
+    #pragma unroll
+    for (int p = 0; p < K + 2; p++)
+        acc[p] = (floatV)(0.0f);
+    if (axis)
     {
-        float s = 0.0f;
-        for (int d = lo; d <= hi; d++)
-            s += in[p * n + i + d * step];
-        out[p * n + i] = s;
+        for (int d = -h; d <= h; d++)
+        {
+            const bool in_ = insideV(x0 + d, W);
+            #pragma unroll
+            for (int p = 0; p < K + 2; p++)
+                acc[p] += loadV(in + p * n, row, x0 + d, W, in_);
+        }
     }
+    else
+    {
+        const bool self = insideV(x0, W);
+        const int lo = max(-h, -y), hi = min(h, H - 1 - y);
+        for (int d = lo; d <= hi; d++)
+        {
+            #pragma unroll
+            for (int p = 0; p < K + 2; p++)
+                acc[p] += loadV(in + p * n, row + d * W, x0, W, self);
+        }
+    }
+    #pragma unroll
+    for (int p = 0; p < K + 2; p++)
+        storeV(acc[p], out + p * n, row, x0, W);
 }
 
 // Sums -> the K means, the mean squared norm and the share of the box that exists.
@@ -307,32 +327,68 @@ __kernel void stack_init(__global const float* G, __global const float* valid, _
     mx[i] = ok ? v : -INFINITY;
 }
 
+inline intV loadIntV(__global const int* plane, int row, int x0, int W)
+{
+    if (x0 + VW <= W)
+        return vload8(0, plane + row + x0);
+    int t[VW];
+    for (int l = 0; l < VW; l++)
+        t[l] = x0 + l < W ? plane[row + x0 + l] : 0;
+    return vload8(0, t);
+}
+
+inline void storeIntV(intV v, __global int* plane, int row, int x0, int W)
+{
+    if (x0 + VW <= W)
+    {
+        vstore8(v, 0, plane + row + x0);
+        return;
+    }
+    int t[VW];
+    vstore8(v, 0, t);
+    for (int l = 0; l < VW && x0 + l < W; l++)
+        plane[row + x0 + l] = t[l];
+}
+
+// The values at x - d, x, x + d of a row, where x -+ d lies outside the image the value at x
+// (an offset outside is ignored by a min or a max).
+inline void neighboursV(__global const float* plane, int row, int x0, int d, int W, floatV* left, floatV* mid,
+                        floatV* right)
+{
+    const intV x = (intV)(x0) + (intV)(0, 1, 2, 3, 4, 5, 6, 7);
+    *mid = loadV(plane, row, x0, W, insideV(x0, W));
+    *left = select(*mid, loadV(plane, row, x0 - d, W, insideV(x0 - d, W)), x - d >= 0);
+    *right = select(*mid, loadV(plane, row, x0 + d, W, insideV(x0 + d, W)), x + d < W);
+}
+
 // Level `level` of the min-max stack of component k from the level below, and Eq. 10 on it with
 // "<=": a sample that fails keeps level - 1. The square of the level below grows by d on each
 // side: min and max over the offsets {-d, 0, +d} along x and y (offsets outside the image
-// ignored), the two separable passes of the CPU path in one.
+// ignored), the two separable passes of the CPU path in one; 8 samples along x per work-item.
 __kernel void stack_level(__global const float* mnIn, __global const float* mxIn, __global float* mnOut,
                           __global float* mxOut, __global const float* G, __global int* best, int W, int H, int k,
                           int d, int level, float R)
 {
-    const int x = get_global_id(0), y = get_global_id(1);
-    if (x >= W || y >= H)
+    const int x0 = get_global_id(0) * VW, y = get_global_id(1);
+    if (x0 >= W || y >= H)
         return;
-    const int i = y * W + x;
-    const int xl = x - d >= 0 ? x - d : x, xr = x + d < W ? x + d : x;
-    const int yl = y - d >= 0 ? y - d : y, yr = y + d < H ? y + d : y;
-    float a = INFINITY, b = -INFINITY;
+    const int row = y * W;
+    const int rows[3] = {(y - d >= 0 ? y - d : y) * W, row, (y + d < H ? y + d : y) * W};
+    floatV a = (floatV)(INFINITY), b = (floatV)(-INFINITY);
     for (int r = 0; r < 3; r++)
     {
-        const int row = (r == 0 ? yl : r == 1 ? y : yr) * W;
-        a = min(a, min(mnIn[row + xl], min(mnIn[row + x], mnIn[row + xr])));
-        b = max(b, max(mxIn[row + xl], max(mxIn[row + x], mxIn[row + xr])));
+        floatV l, m, q;
+        neighboursV(mnIn, rows[r], x0, d, W, &l, &m, &q);
+        a = fmin(a, fmin(l, fmin(m, q)));
+        neighboursV(mxIn, rows[r], x0, d, W, &l, &m, &q);
+        b = fmax(b, fmax(l, fmax(m, q)));
     }
-    mnOut[i] = a;
-    mxOut[i] = b;
-    const float v = G[k * W * H + i];
-    if (best[i] >= level && (b > v + R || a < v - R))
-        best[i] = level - 1;
+    storeV(a, mnOut, row, x0, W);
+    storeV(b, mxOut, row, x0, W);
+    const floatV v = loadV(G + k * W * H, row, x0, W, insideV(x0, W));
+    const intV cur = loadIntV(best, row, x0, W);
+    const intV fail = (b > v + R) | (a < v - R);
+    storeIntV(select(cur, (intV)(level - 1), (cur >= level) & fail), best, row, x0, W);
 }
 
 // Best level -> region half-width; -1 at missing samples.
