@@ -394,9 +394,15 @@ TrilateralMeshParams deriveParams(const MeshMeasures& m, double sigmaSpace, doub
     if (noiseAware && iterations < 0 && removed == 0)
         p.iterations = 0;
     // Noise far below the shape's energy at the coarse scale (a coarse mesh whose features lie at
-    // the scale of its edges): the passes would take away shape with the noise.
-    if (noiseAware && leastSquares && iterations < 0 && removed < kShapeGate * m.coarseShape)
-        p.iterations = 0;
+    // the scale of its edges): the passes would take away shape with the noise. Every pass takes
+    // about as much shape as the one before, while the noise left to it falls (about as 1 / n
+    // after n passes): pass n runs only when the noise exceeds n times the gate.
+    if (noiseAware && leastSquares && iterations < 0 && m.coarseShape > 0)
+    {
+        const double passes = std::floor(removed / (kShapeGate * m.coarseShape));
+        if (passes < p.iterations)
+            p.iterations = (int)passes;
+    }
     const double noise = std::max(removed, kNoiseFloor);
     p.distanceNoise = noiseAware ? m.noise * m.meanEdge : 0.0;
     p.normalNoise = noiseAware ? kNormalNoisePerNoise * m.noise : 0.0;

@@ -206,7 +206,7 @@ const int kCoarseSamples = 8192;            //!< vertices at most whose coarse r
 const double kFineShapeShare = 0.11;        //!< fine-scale share of the shape's coarse-scale excess
 const double kDetailNoise = 0.04;           //!< noise a clean tessellation reads, in edges: not removed
 const int kImpulseRounds = 3;
-const double kShapeGate = 0.3;              //!< no pass when the noise is below this share of the shape's coarse-scale excess
+const double kShapeGate = 0.3;              //!< pass n runs only when the noise exceeds n times this share of the shape's coarse-scale excess
 const int kMaxIterations = 100;             //!< passes at most (TrilateralMeshFilter's limits)
 //! The cost ceiling of the window searches: the vertices reached, summed over the centres of one
 //! search stage (2^32; the face stages reach about four times as many faces).

@@ -181,6 +181,18 @@ TEST(TrilateralMeshNoise, a_coarse_mesh_is_not_taken_for_noise)
     const Mesh noisy = addNoise(clean, NOISE_ALONG_NORMALS, 0.1, 47);
     f->filter(noisy.V, noisy.F, out.V);
     EXPECT_EQ(f->getStatistics().passes, 0);
+    // Heavier noise gets passes, but fewer than a mesh whose shape is smooth at the coarse scale:
+    // each pass takes about as much shape as the one before while the noise left to it falls
+    // (with four passes at 0.2 edge lengths the output was worse than its input).
+    for (double level : {0.2, 0.3})
+    {
+        SCOPED_TRACE(level);
+        const Mesh heavier = addNoise(clean, NOISE_ALONG_NORMALS, level, 53);
+        f->filter(heavier.V, heavier.F, out.V);
+        EXPECT_GE(f->getStatistics().passes, 1);
+        EXPECT_LE(f->getStatistics().passes, 2);
+        expectNoWorse(meanNormalError(out, clean), meanNormalError(heavier, clean));
+    }
     // Light noise reads light (below the tessellation's own level: no pass either); heavier noise
     // is recovered within a quarter.
     const Mesh light = addNoise(clean, NOISE_ALONG_NORMALS, 0.05, 41);

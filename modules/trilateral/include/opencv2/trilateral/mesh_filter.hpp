@@ -87,10 +87,11 @@ in normalNoise and distanceNoise, which report the estimate):
 - iterations (at most): 4 for the least-squares pipeline, which stops earlier when a pass moves
   no vertex by more than 0.001 local edge lengths; 2 for the closed form; none for either when
   \f$\hat\nu\f$ is 0 (no noise beyond the tessellation's own: the output is the input after the
-  impulse removal), and none for the least-squares pipeline when \f$\hat\nu\f$ is below 0.3 of
-  the shape's excess at the coarse scale, \f$\sqrt{c^2 - f^2}\f$ with f and c the fine- and
-  coarse-scale estimates of the noise (a coarse mesh whose features lie at the scale of its edges
-  loses more shape to a pass than it has noise to lose).
+  impulse removal); for the least-squares pipeline, pass n runs only when \f$\hat\nu\f$ is at
+  least n times 0.3 of the shape's excess at the coarse scale, \f$\sqrt{c^2 - f^2}\f$ with f and c
+  the fine- and coarse-scale estimates of the noise (a coarse mesh whose features lie at the scale
+  of its edges loses more shape to a pass than it has noise to lose; each pass takes about as much
+  shape as the one before, while the noise left to it falls).
 
 TRILATERAL_TUNING_PAPER keeps the rules of §3.3 with normals for gradients: \f$\sigma_{s\theta} =
 \beta\f$ normalSpread (Eq. 11), \f$R = \sigma_{sN} = \sigma_{s\theta}\f$, \f$\sigma_{sV} = \sigma_{s\theta}\,\ell\f$,
@@ -102,9 +103,7 @@ It is about 2 for a closed surface, and small for a noisy plane, which §3.3's r
 hardly smooth.
 
 The constants were chosen on half of the meshes of the module's evaluation (see
-doc/mesh_denoising.md, which also gives the measurements behind them and where they fail: on a
-mesh as coarse as its own detail, as a 1000-face figure, under noise of 0.2 edge lengths, the
-passes take away more shape than noise).
+doc/mesh_denoising.md, which also gives the measurements behind them and where they fail).
 */
 struct CV_EXPORTS_W_SIMPLE TrilateralMeshParams
 {
