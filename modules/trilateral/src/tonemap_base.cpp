@@ -62,6 +62,27 @@ void robustGroupMean(std::vector<float>& group, double range, float& mean, int& 
     mean = (float)(sum / count);   // count >= 1: the median itself
 }
 
+/** The tent-weighted mean (the tent of the cell's sample: x in xa .. xb, y in ya .. yb around
+(cx, cy), half-widths tx, ty) of the pixels within `radius` of `centre`; `centre` where there are none. */
+float tentLevel(const Mat& src, int xa, int xb, int ya, int yb, double cx, double cy, double tx, double ty,
+                float centre, double radius)
+{
+    double sw = 0, swl = 0;
+    for (int y = ya; y <= yb; y++)
+    {
+        const float* p = src.ptr<float>(y);
+        const double wy = ty - std::abs(y - cy);
+        for (int x = xa; x <= xb; x++)
+            if (std::abs(p[x] - centre) <= radius)
+            {
+                const double w = wy * (tx - std::abs(x - cx));
+                sw += w;
+                swl += w * p[x];
+            }
+    }
+    return sw > 0 ? (float)(swl / sw) : centre;
+}
+
 //! Median over the samples of the gradient's norm (the typical gradient of the texture).
 double medianGradient(const Layout& L, const Field<float>& grad)
 {
@@ -242,7 +263,6 @@ void reduceRobust(const Mat& src, int factor, double range, ReducedLuminance& ds
                 robustGroupMean(above, range, meanAbove, nAbove);
                 robustGroupMean(below, range, meanBelow, nBelow);
                 const double count = (double)cell.size();
-                mino[j] = Vec4f(meanAbove, (float)(nAbove / count), meanBelow, (float)(nBelow / count));
 
                 // The sample: the inliers' mean under a tent of half-width `factor` around the
                 // cell's centre (a linear B-spline, the partition of unity of the grid). A plain
@@ -276,6 +296,16 @@ void reduceRobust(const Mat& src, int factor, double range, ReducedLuminance& ds
                     }
                 }
                 out[j] = (float)(swl / sw);   // sw > 0: the median pixel is within the tent
+                // A minority's level: its cell's robust mean is cut from the cell's pixels by value,
+                // so beside a ramp narrower than a cell it holds one phase of the texture, or a
+                // ramp pixel beside the plateau's. The pixels under the tent within
+                // kMinorityLevelRadius sigma_s of that mean, tent-weighted like the sample, give
+                // the level of the side it stands for, with its texture averaged out.
+                if (nAbove > 0)
+                    meanAbove = tentLevel(src, xa, xb, ya, yb, cx, cy, tx, ty, meanAbove, kMinorityLevelRadius * range);
+                if (nBelow > 0)
+                    meanBelow = tentLevel(src, xa, xb, ya, yb, cx, cy, tx, ty, meanBelow, kMinorityLevelRadius * range);
+                mino[j] = Vec4f(meanAbove, (float)(nAbove / count), meanBelow, (float)(nBelow / count));
                 float vx, vy;
                 const int sx = oneSidedValue(px, xa - cx, floor, vx), sy = oneSidedValue(py, ya - cy, floor, vy);
                 side[j] = Vec4f(vx, (float)sx, vy, (float)sy);

@@ -37,6 +37,10 @@ constexpr double kBendSampleRatio = 100.0;
 //! ... plus this floor, in units of sigma_s (squared: a mean squared residual).
 constexpr double kBendSampleFloor = 0.0025;
 
+//! A minority's level is the tent-weighted mean of the pixels under the cell's tent within this
+//! many sigma_s of the minority's robust mean over the cell (reduceRobust).
+constexpr double kMinorityLevelRadius = 0.65;
+
 //! Milliseconds since the tick count t0 (stage times of TonemapTrilateral).
 double msSince(int64 t0);
 
@@ -68,9 +72,13 @@ half-profile happens to follow is smoothed out of them; a plateau or ramp beyond
 continued by them). This is an ENO choice (essentially non-oscillatory: the stencil that does not
 cross the bend) for the samples only; the filter itself is unchanged.
 
-The values more than `range` above and below the median are the cell's minorities: for each, the
-mean of its values within `range` of its own median and their share of the cell (0 and 0 where
-there are none). */
+The values more than `range` above and below the median are the cell's minorities: for each, its
+share of the cell (0 where there are none) and its level (0 where there are none). The level starts
+as the mean of the minority's values within `range` of its own median; since the minority is cut
+from the cell's pixels by value, beside a ramp narrower than a cell it may hold a single phase of
+the texture, or a ramp pixel next to the plateau's. The level is then the mean, under the sample's
+tent, of all the pixels within kMinorityLevelRadius * `range` of that first mean: the level of the
+side the minority stands for, its texture averaged out as in the sample. */
 void reduceRobust(const Mat& src, int factor, double range, ReducedLuminance& dst);
 
 /** The trilateral filter of a CV_32FC1 signal through the filter's stages, so that the gradient
