@@ -93,9 +93,12 @@ the ramp to its ends; in the cell before a bend or a step the cell's pixels pick
 towards their own side, so the plane does not reach across. The narrow \f$\sigma_u\f$ lets a
 pixel beside a steep ramp take the plane of its own side rather than a blend with the ramp's. The
 pixels of the cell more than \f$\sigma_s\f$ above the median, and those more than \f$\sigma_s\f$
-below it, take part as two more, flat samples: each the mean of its values within \f$\sigma_s\f$
-of its own median, weighted by their share of the cell, the same B-spline and the same range
-Gaussian. A structure narrower than a cell that stands out by more than \f$\sigma_s\f$ (a branch
+below it, take part as two more, flat samples, weighted by their share of the cell, the same
+B-spline and the same range Gaussian. Each level is the mean, under the cell's tent, of the pixels
+within \f$0.65\,\sigma_s\f$ of the mean of the minority's values within \f$\sigma_s\f$ of its
+own median: a minority is cut from the cell's pixels by value, so beside a ramp narrower than a
+cell it may hold one phase of the texture, or a ramp pixel with the plateau's, and its plain mean
+would miss the plateau it stands for by a good part of the texture's contrast. A structure narrower than a cell that stands out by more than \f$\sigma_s\f$ (a branch
 against the sky, the lead of a stained-glass window) is thereby split by the range scale like any
 other step, part of it into the base, as a full-resolution range filter would. The pixel's own
 value takes part with the weight of the centre tap of the full-resolution filter,
@@ -123,12 +126,12 @@ image, and the reduction (tent, inliers, one-sided samples at bends, minorities)
 upsampling (its tilts, minority samples and range scale) are this module's; the gradient range has
 the lower bounds above. On synthetic scenes (test_tonemap_halo.cpp prints the table) steps leave
 bands below 0.5% of the compressed contrast; ramps, ridges and valleys of 3 or 5 decades over 24 px
-leave 0.05 to 0.21 of the bands of a bilateral base at 1 MP and at 0.26 MP, 96-px ramps and ridges
-of 3 decades about a fifth, 6-px ramps about a tenth; but a ridge narrower than a cell (6 px at
-1 MP) leaves 0.7 to 0.8 times them, a 2-decade ramp over 96 px a third, a very gentle ramp
-(3 decades over 55 samples) 0.6 to 0.8 times, where a full-resolution filter leaves none; and how
-well a ramp narrower than a few cells is followed depends on where it falls in the cells (one
-position of seven of a 5-decade ramp over 24 px at 1 MP: 1.7 times). The half-box test near bends
+leave 0.05 to 0.17 of the bands of a bilateral base at 1 MP and at 0.26 MP, 96-px ramps and ridges
+of 3 decades about a fifth, 6-px ramps and ridges about a tenth; but a 2-decade ramp over 96 px
+leaves a third of them, a very gentle ramp (3 decades over 55 samples) 0.6 to 0.8 times, where a
+full-resolution filter leaves none; and how well a ramp narrower than a few cells is followed
+depends on where it falls in the cells (one position of seven of a 5-decade ramp over 24 px at
+1 MP: 0.57 times). The half-box test near bends
 is this module's as well.
 
 **Input.** CV_32FC3 linear BGR as for the other cv::Tonemap classes; CV_32FC1 (luminance only)
