@@ -98,9 +98,10 @@ B-spline and the same range Gaussian. Each level is the mean, under the cell's t
 within \f$0.65\,\sigma_s\f$ of the mean of the minority's values within \f$\sigma_s\f$ of its
 own median: a minority is cut from the cell's pixels by value, so beside a ramp narrower than a
 cell it may hold one phase of the texture, or a ramp pixel with the plateau's, and its plain mean
-would miss the plateau it stands for by a good part of the texture's contrast. A structure narrower than a cell that stands out by more than \f$\sigma_s\f$ (a branch
-against the sky, the lead of a stained-glass window) is thereby split by the range scale like any
-other step, part of it into the base, as a full-resolution range filter would. The pixel's own
+would miss the plateau it stands for by a good part of the texture's contrast. A structure
+narrower than a cell that stands out by more than \f$\sigma_s\f$ (a branch against the sky, the
+lead of a stained-glass window) is thereby split by the range scale like any other step, part of
+it into the base, as a full-resolution range filter would. The pixel's own
 value takes part with the weight of the centre tap of the full-resolution filter,
 \f$1/(2\pi\sigma_{c\theta}^2)\f$, so that a pixel unlike every nearby sample stays its own base.
 
@@ -131,8 +132,7 @@ of 3 decades about a fifth, 6-px ramps and ridges about a tenth; but a 2-decade 
 leaves a third of them, a very gentle ramp (3 decades over 55 samples) 0.6 to 0.8 times, where a
 full-resolution filter leaves none; and how well a ramp narrower than a few cells is followed
 depends on where it falls in the cells (one position of seven of a 5-decade ramp over 24 px at
-1 MP: 0.57 times). The half-box test near bends
-is this module's as well.
+1 MP: 0.57 times). The half-box test near bends is this module's as well.
 
 **Input.** CV_32FC3 linear BGR as for the other cv::Tonemap classes; CV_32FC1 (luminance only)
 and CV_32FC4 (BGRA, alpha ignored) are accepted too. The output is CV_32FC3 in [0, 1] (three
