@@ -198,8 +198,11 @@ int scaling(const sample::ArgParser& parser)
     const int threads = cv::getNumThreads();
     std::cout << "# CV_32FC1 synthetic scene, sigma " << sigma << ", median of " << repeat
               << " runs; wall-clock ns per pixel with 1 and " << threads << " threads, and the process's CPU"
-              << " time per pixel with 1 thread (what other processes' load does not inflate)\n"
-              << "megapixels  width  height  ns_per_px_1  ns_per_px_" << threads << "  speedup  cpu_ns_per_px_1\n";
+              << " time per pixel with 1 and " << threads << " threads (summed over the threads: more with "
+              << threads << " than with 1 where the threads slow each other down, e.g. sharing a core or a"
+              << " power budget)\n"
+              << "megapixels  width  height  ns_per_px_1  ns_per_px_" << threads << "  speedup  cpu_ns_per_px_1"
+              << "  cpu_ns_per_px_" << threads << "\n";
     for (double mp : sizes)
     {
         const cv::Size size = sizeFor(mp);
@@ -210,7 +213,7 @@ int scaling(const sample::ArgParser& parser)
         // touches fresh heap pages. Then interleaved runs with one and all threads, so that a
         // change of load hits both.
         cv::trilateral::trilateralFilter(src, dst, sigma);
-        std::vector<double> t1, tn, c1;
+        std::vector<double> t1, tn, c1, cn;
         for (int i = 0; i < repeat; i++)
         {
             cv::setNumThreads(1);
@@ -218,15 +221,19 @@ int scaling(const sample::ArgParser& parser)
             t1.push_back(sample::medianTimeMs([&] { cv::trilateral::trilateralFilter(src, dst, sigma); }, 1));
             c1.push_back((std::clock() - c0) * 1000.0 / CLOCKS_PER_SEC);
             cv::setNumThreads(threads);
+            const std::clock_t c2 = std::clock();
             tn.push_back(sample::medianTimeMs([&] { cv::trilateral::trilateralFilter(src, dst, sigma); }, 1));
+            cn.push_back((std::clock() - c2) * 1000.0 / CLOCKS_PER_SEC);
         }
         std::sort(t1.begin(), t1.end());
         std::sort(tn.begin(), tn.end());
         std::sort(c1.begin(), c1.end());
+        std::sort(cn.begin(), cn.end());
         const double a = t1[t1.size() / 2], b = tn[tn.size() / 2];
         std::cout << std::fixed << std::setprecision(2) << std::setw(10) << px / 1e6 << std::setw(7) << size.width
                   << std::setw(8) << size.height << std::setw(13) << a * 1e6 / px << std::setw(13) << b * 1e6 / px
-                  << std::setw(9) << a / b << std::setw(17) << c1[c1.size() / 2] * 1e6 / px << std::endl;
+                  << std::setw(9) << a / b << std::setw(17) << c1[c1.size() / 2] * 1e6 / px << std::setw(17)
+                  << cn[cn.size() / 2] * 1e6 / px << std::endl;
     }
     return 0;
 }
