@@ -57,18 +57,22 @@ inline bool insideV(int xx0, int W)
     return xx0 >= 0 && xx0 + VW <= W;
 }
 
-inline void storeV(floatV v, __global float* plane, int row, int x0, int W)
-{
-    if (x0 + VW <= W)
-    {
-        vstore8(v, 0, plane + row + x0);
-        return;
+// Stores the lanes of v that lie inside the row (x < W).
+#define STORE_LANES(NAME, T, TV) \
+    inline void NAME(TV v, __global T* plane, int row, int x0, int W) \
+    { \
+        if (x0 + VW <= W) \
+        { \
+            vstore8(v, 0, plane + row + x0); \
+            return; \
+        } \
+        T t[VW]; \
+        vstore8(v, 0, t); \
+        for (int l = 0; l < VW && x0 + l < W; l++) \
+            plane[row + x0 + l] = t[l]; \
     }
-    float t[VW];
-    vstore8(v, 0, t);
-    for (int l = 0; l < VW && x0 + l < W; l++)
-        plane[row + x0 + l] = t[l];
-}
+
+STORE_LANES(storeV, float, floatV)
 
 // Interleaved CV_32FC(C) -> C planes; non-finite samples (any channel) become 0 with valid 0.
 __kernel void prepare(__global const float* src, __global float* I, __global float* valid, int W, int H)
@@ -337,18 +341,7 @@ inline intV loadIntV(__global const int* plane, int row, int x0, int W)
     return vload8(0, t);
 }
 
-inline void storeIntV(intV v, __global int* plane, int row, int x0, int W)
-{
-    if (x0 + VW <= W)
-    {
-        vstore8(v, 0, plane + row + x0);
-        return;
-    }
-    int t[VW];
-    vstore8(v, 0, t);
-    for (int l = 0; l < VW && x0 + l < W; l++)
-        plane[row + x0 + l] = t[l];
-}
+STORE_LANES(storeIntV, int, intV)
 
 // The values at x - d, x, x + d of a row, where x -+ d lies outside the image the value at x
 // (an offset outside is ignored by a min or a max).
