@@ -209,18 +209,20 @@ int scaling(const sample::ArgParser& parser)
         const cv::Mat src = scene(size, 1);
         cv::Mat dst(size, CV_32FC1);
         const double px = (double)size.area();
-        // One untimed call first: the first call of a process also starts the thread pool and
-        // touches fresh heap pages. Then interleaved runs with one and all threads, so that a
-        // change of load hits both.
-        cv::trilateral::trilateralFilter(src, dst, sigma);
+        // Runs with one and with all threads interleaved, so that a change of load hits both. An
+        // untimed call follows every change of the thread count: the first parallel loop after
+        // cv::setNumThreads starts the pool anew (the first call of a process also touches fresh
+        // heap pages), a cost a process with a fixed thread count does not pay per call.
         std::vector<double> t1, tn, c1, cn;
         for (int i = 0; i < repeat; i++)
         {
             cv::setNumThreads(1);
+            cv::trilateral::trilateralFilter(src, dst, sigma);
             const std::clock_t c0 = std::clock();
             t1.push_back(sample::medianTimeMs([&] { cv::trilateral::trilateralFilter(src, dst, sigma); }, 1));
             c1.push_back((std::clock() - c0) * 1000.0 / CLOCKS_PER_SEC);
             cv::setNumThreads(threads);
+            cv::trilateral::trilateralFilter(src, dst, sigma);
             const std::clock_t c2 = std::clock();
             tn.push_back(sample::medianTimeMs([&] { cv::trilateral::trilateralFilter(src, dst, sigma); }, 1));
             cn.push_back((std::clock() - c2) * 1000.0 / CLOCKS_PER_SEC);
