@@ -16,6 +16,9 @@ namespace cv {
 namespace trilateral {
 namespace impl {
 
+//! log2(e): the kernels evaluate a Gaussian weight exp(y) as 2^(y log2(e)), one power of 2 per tap.
+const double kLog2e = 1.4426950408889634074;
+
 //! Neither NaN nor an infinity.
 inline bool isFinite(double v) { return cvIsNaN(v) == 0 && cvIsInf(v) == 0; }
 

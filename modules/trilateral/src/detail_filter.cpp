@@ -21,7 +21,7 @@ void filterDetailOverWindow(const Layout& L, const Field<WT>& src, const Field<W
     const size_t n = L.total;
     CV_Assert(gtheta.components == C * D && radius.components == 1);
     out.create(C, n);
-    const WT scale = (WT)(negInvTwoSigma2(sigmaRange, C) * 1.4426950408889634074);   // log2(e)
+    const WT scale = (WT)(negInvTwoSigma2(sigmaRange, C) * kLog2e);
 
     forEachChunk(L, window, [&](size_t line, int x0, int x1, const LineTaps<WT>& taps) {
         const ptrdiff_t lineStart = (ptrdiff_t)(line * W);

@@ -102,7 +102,7 @@ void smoothGradientField(const Layout& L, const Field<WT>& grad, int channels, c
     const int K = grad.components, W = L.width();
     const size_t n = L.total;
     out.create(K, n);
-    const WT scale = (WT)(negInvTwoSigma2(sigmaGradient, channels) * 1.4426950408889634074);   // log2(e)
+    const WT scale = (WT)(negInvTwoSigma2(sigmaGradient, channels) * kLog2e);
     if (L.ndims == 2 && K <= 8)
         smoothGradientPairs(L, grad, valid, sigmaSpace, windowRadius, scale, out);
     else

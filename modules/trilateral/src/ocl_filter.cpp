@@ -145,15 +145,14 @@ bool oclTrilateralFilter(InputArray srcArr, OutputArray dstArr, const Trilateral
 
     // Without missing samples the tap loops skip the validity (as the CPU path does).
     const int masked = countNonZero(valid) < (int)n ? 1 : 0;
-    const double log2e = 1.4426950408889634074;
 
     // Stage 1: the sums of Eqs. 4-5 over every tap (exact) or ring by ring (fast), with the CPU
     // path's factors of the exponent.
     UMat sums = buffer((K + 1) * n, CV_32F);
     sums.setTo(Scalar::all(0));
     const float S2 = (float)(-0.5 / negInvTwoSigma2(P.sigmaGradient, C));
-    const float gradScale = (float)(negInvTwoSigma2(P.sigmaGradient, C) * log2e);
-    const float cellScale = (float)(-0.5 * log2e);
+    const float gradScale = (float)(negInvTwoSigma2(P.sigmaGradient, C) * kLog2e);
+    const float cellScale = (float)(-0.5 * kLog2e);
     std::vector<FastRing> rings;
     UMat F0, FY, FB;   // the moments, their box along y, and along both axes (the fast mode's rings)
     if (fast)
@@ -265,7 +264,7 @@ bool oclTrilateralFilter(InputArray srcArr, OutputArray dstArr, const Trilateral
                ocl::KernelArg::PtrReadOnly(valid), ocl::KernelArg::PtrWriteOnly(out), ocl::KernelArg::PtrReadOnly(taps.dx),
                ocl::KernelArg::PtrReadOnly(taps.dy), ocl::KernelArg::PtrReadOnly(taps.logWeight),
                ocl::KernelArg::PtrReadOnly(taps.cheb), ocl::KernelArg::PtrReadOnly(end), W, H,
-               (float)(negInvTwoSigma2(P.sigmaRange, C) * log2e), masked);
+               (float)(negInvTwoSigma2(P.sigmaRange, C) * kLog2e), masked);
         if (!run(k, W, H, true))
             return false;
         ocl::Kernel f = prog.kernel("finish");

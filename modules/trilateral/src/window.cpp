@@ -54,7 +54,6 @@ Window<WT>::Window(const Layout& L, double sigma, int radius_)
     }
     std::stable_sort(taps.begin(), taps.end(), [](const Tap& x, const Tap& y) { return x.cheb < y.cheb; });
 
-    const double log2e = 1.4426950408889634074;
     const double inv2s2 = 1.0 / (2.0 * sigma * sigma);
     const size_t n = taps.size();
     delta.resize(n); dx.resize(n); logWeight.resize(n); cheb.resize(n);
@@ -75,7 +74,7 @@ Window<WT>::Window(const Layout& L, double sigma, int radius_)
         delta[t] = d;
         dx[t] = off[D - 1];
         // 0 at the centre: inv2s2 may be +inf (and 0 * inf is NaN); exp2 clamps -inf.
-        logWeight[t] = n2 == 0 ? (WT)0 : (WT)(-n2 * inv2s2 * log2e);
+        logWeight[t] = n2 == 0 ? (WT)0 : (WT)(-n2 * inv2s2 * kLog2e);
         cheb[t] = (WT)taps[t].cheb;
     }
 }
