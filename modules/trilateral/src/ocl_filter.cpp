@@ -154,11 +154,24 @@ bool oclTrilateralFilter(InputArray srcArr, OutputArray dstArr, const Trilateral
     const float gradScale = (float)(negInvTwoSigma2(P.sigmaGradient, C) * kLog2e);
     const float cellScale = (float)(-0.5 * kLog2e);
     std::vector<FastRing> rings;
-    UMat F0, FY, FB;   // the moments, their box along y, and along both axes (the fast mode's rings)
     if (fast)
         rings = fastRings(window, cells);
     else
         rings.push_back(FastRing{0, window.count(), 1});
+    // The fast mode's rings of cells read the moments of the gradient boxed over their cell (as
+    // the CPU path: the box along y, then along x): the moments once per call, the box per ring.
+    UMat moments, boxedY, boxed;
+    if (std::any_of(rings.begin(), rings.end(), [](const FastRing& ring) { return ring.box > 1; }))
+    {
+        moments = buffer((K + 2) * n, CV_32F);
+        boxedY = buffer((K + 2) * n, CV_32F);
+        boxed = buffer((K + 2) * n, CV_32F);
+        ocl::Kernel init = prog.kernel("moments_init");
+        init.args(ocl::KernelArg::PtrReadOnly(grad), ocl::KernelArg::PtrReadOnly(valid),
+                  ocl::KernelArg::PtrWriteOnly(moments), W, H);
+        if (!run(init, W, H))
+            return false;
+    }
     for (const FastRing& ring : rings)
     {
         if (ring.box <= 1)
@@ -172,33 +185,20 @@ bool oclTrilateralFilter(InputArray srcArr, OutputArray dstArr, const Trilateral
                 return false;
             continue;
         }
-        // As the CPU path: the box along y, then along x, of the moments of the gradient.
-        if (F0.empty())
-        {
-            F0 = buffer((K + 2) * n, CV_32F);
-            FY = buffer((K + 2) * n, CV_32F);
-            FB = buffer((K + 2) * n, CV_32F);
-            ocl::Kernel init = prog.kernel("moments_init");
-            init.args(ocl::KernelArg::PtrReadOnly(grad), ocl::KernelArg::PtrReadOnly(valid), ocl::KernelArg::PtrWriteOnly(F0),
-                      W, H);
-            if (!run(init, W, H))
-                return false;
-        }
         for (int axis = 0; axis < 2; axis++)
         {
             ocl::Kernel b = prog.kernel("box_sum");
-            b.args(ocl::KernelArg::PtrReadOnly(axis ? FY : F0), ocl::KernelArg::PtrWriteOnly(axis ? FB : FY), W, H,
-                   ring.box / 2, axis);
+            b.args(ocl::KernelArg::PtrReadOnly(axis ? boxedY : moments), ocl::KernelArg::PtrWriteOnly(axis ? boxed : boxedY),
+                   W, H, ring.box / 2, axis);
             if (!run(b, W, H, true))
                 return false;
         }
-        UMat& F = FB;
         ocl::Kernel norm = prog.kernel("moments_normalize");
-        norm.args(ocl::KernelArg::PtrReadWrite(F), W, H, (float)(1.0 / ((double)ring.box * ring.box)));
+        norm.args(ocl::KernelArg::PtrReadWrite(boxed), W, H, (float)(1.0 / ((double)ring.box * ring.box)));
         if (!run(norm, W, H))
             return false;
         ocl::Kernel k = prog.kernel("smooth_moments");
-        k.args(ocl::KernelArg::PtrReadOnly(grad), ocl::KernelArg::PtrReadOnly(F), ocl::KernelArg::PtrReadWrite(sums),
+        k.args(ocl::KernelArg::PtrReadOnly(grad), ocl::KernelArg::PtrReadOnly(boxed), ocl::KernelArg::PtrReadWrite(sums),
                ocl::KernelArg::PtrReadOnly(taps.dx), ocl::KernelArg::PtrReadOnly(taps.dy),
                ocl::KernelArg::PtrReadOnly(taps.logWeight), ring.begin, ring.end - ring.begin, W, H, S2);
         if (!run(k, W, H, true))
