@@ -208,19 +208,18 @@ void minMaxLevelField(const Layout& L, const Field<WT>& field, const Field<WT>& 
                        });
 }
 
+namespace {
+
+/** Eq. 10 level by level: best[i] ends as the highest level whose min-max test sample i passes in
+every component (at most top). The stack's four buffers live only here, so that they are gone
+before the caller makes its radius field. */
 template<typename WT>
-void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>& valid, double threshold,
-                      int windowRadius, int maxLevel, Field<WT>& radius)
+void testLevels(const Layout& L, const Field<WT>& gtheta, const WT* v, WT R, int top, int windowRadius,
+                std::vector<uchar>& best)
 {
-    const size_t n = L.total;
-    windowRadius = std::min(windowRadius, L.maxReach());   // exact, as in minMaxLevelField
     const int W = L.width();
-    const int top = std::min(maxLevel, stages::stackTopLevel(windowRadius));
-    const WT* v = valid.empty() ? nullptr : valid.data;
-    const WT R = (WT)threshold;
-    std::vector<uchar> best(n, (uchar)std::max(top, 0));
-    AutoBuffer<WT> buffers(top > 0 ? 4 * n : 1);
-    for (int k = 0; k < gtheta.components && top > 0; k++)
+    AutoBuffer<WT> buffers(4 * L.total);
+    for (int k = 0; k < gtheta.components; k++)
     {
         const WT* G = gtheta.plane(k);
         buildStack<WT>(L, G, v, top, windowRadius, buffers.data(), [&](int level, size_t line, const WT* mn, const WT* mx) {
@@ -241,6 +240,22 @@ void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>&
             return any;
         });
     }
+}
+
+} // namespace
+
+template<typename WT>
+void findRegionsField(const Layout& L, const Field<WT>& gtheta, const Field<WT>& valid, double threshold,
+                      int windowRadius, int maxLevel, Field<WT>& radius)
+{
+    const size_t n = L.total;
+    windowRadius = std::min(windowRadius, L.maxReach());   // exact, as in minMaxLevelField
+    const int W = L.width();
+    const int top = std::min(maxLevel, stages::stackTopLevel(windowRadius));
+    const WT* v = valid.empty() ? nullptr : valid.data;
+    std::vector<uchar> best(n, (uchar)std::max(top, 0));
+    if (top > 0)
+        testLevels<WT>(L, gtheta, v, (WT)threshold, top, windowRadius, best);
     WT levelRadius[256];
     for (int l = 0; l <= std::max(top, 0); l++)
         levelRadius[l] = (WT)stages::stackLevelRadius(l, windowRadius);
