@@ -17,6 +17,29 @@ namespace {
 //! Lines per work item of the pair method: fixed, though the results do not depend on it.
 enum { kBandLines = 64 };
 
+/** The line stride, in samples, at which smoothGradientPairs reads planes of width W: W, or in
+column order one cache line more where a line of W samples is a multiple of two cache lines long
+(in line order consecutive taps read the same lines, and a copy would only cost memory). */
+template<typename WT>
+int pairLineStride(int W, bool columnOrder)
+{
+    const int line = 64 / (int)sizeof(WT);   // samples per cache line
+    return columnOrder && W % (2 * line) == 0 ? W + line : W;
+}
+
+//! The planes of `src` (H lines of W samples) at a line stride of `stride` samples.
+template<typename WT>
+void copyAtStride(const Field<WT>& src, int H, int W, int stride, Field<WT>& dst)
+{
+    dst.create(src.components, (size_t)H * stride);
+    parallel_for_(Range(0, H), [&](const Range& range) {
+        for (int k = 0; k < src.components; k++)
+            for (int y = range.start; y < range.end; y++)
+                std::copy(src.plane(k) + (size_t)y * W, src.plane(k) + (size_t)(y + 1) * W,
+                          dst.plane(k) + (size_t)y * stride);
+    });
+}
+
 // A 2-D signal over the pairs of the half window, bands of lines in parallel. A band first runs
 // the reachY lines above it for their contributions to its lines only (the taps that reach the
 // band), so every sample receives the same contributions in the same order wherever the bands
@@ -28,13 +51,29 @@ enum { kBandLines = 64 };
 // common image sizes and so share cache sets, those jumps evict the planes' lines. Column order
 // for one channel, line order for more (the faster of the two for each, measured at 1024x768
 // and 1024x512).
+//
+// Where lines lie a multiple of 128 bytes apart (widths of 1024 or 2048 floats, say), the lines
+// that a column of taps reads share a few L1 cache sets and evict each other; column order then
+// reads copies of the planes at a stride one cache line longer, whose lines step through 64 sets.
+// Only the addresses change, not the results.
 template<typename WT>
 void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>& valid, double sigmaSpace,
                          int windowRadius, WT scale, Field<WT>& out)
 {
     const int K = grad.components, H = L.size[0], W = L.width();
     const size_t n = L.total;
-    const PairWindow<WT> window(L, sigmaSpace, windowRadius, K <= 2);
+    const bool columnOrder = K <= 2;
+    const PairWindow<WT> window(L, sigmaSpace, windowRadius, columnOrder);
+    const int lineStride = pairLineStride<WT>(W, columnOrder);
+    Field<WT> gradCopy, validCopy;
+    const Field<WT>& g = lineStride == W ? grad : gradCopy;
+    const Field<WT>& v = lineStride == W ? valid : validCopy;
+    if (lineStride != W)
+    {
+        copyAtStride(grad, H, W, lineStride, gradCopy);
+        if (!valid.empty())
+            copyAtStride(valid, H, W, lineStride, validCopy);
+    }
     const int reach = window.reachY, T = window.count();
     const int pad = window.reachX + 64;               // the widest vector of lanes past the ends
     const ptrdiff_t stride = W + 2 * pad;
@@ -67,17 +106,18 @@ void smoothGradientPairs(const Layout& L, const Field<WT>& grad, const Field<WT>
                     if (window.dy[t] >= dyMin && window.dy[t] <= dyMax)
                     {
                         const int i = taps.count++;
-                        delta[i] = window.delta[t];
+                        delta[i] = (ptrdiff_t)window.dy[t] * lineStride + window.dx[t];
                         dx[i] = window.dx[t];
                         logWeight[i] = window.logWeight[t];
                         tapPartner[i] = partner[window.dy[t]] + window.dx[t];
                     }
                 kernels::GradientPairArgs<WT> a;
-                a.grad = grad.data;
-                a.out = y >= y0 ? out.data : nullptr;
-                a.valid = valid.empty() ? nullptr : valid.data;
-                a.total = n;
-                a.lineStart = (ptrdiff_t)y * W;
+                a.grad = g.data;
+                a.valid = v.empty() ? nullptr : v.data;
+                a.total = g.total;
+                a.lineStart = (ptrdiff_t)y * lineStride;
+                a.out = y >= y0 ? out.data + (size_t)y * W : nullptr;
+                a.outTotal = n;
                 a.K = K;
                 a.width = W;
                 a.x0 = 0;

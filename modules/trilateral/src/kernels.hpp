@@ -54,11 +54,13 @@ partners (line y + dy) stay in `partner` until their line is complete. */
 template<typename WT>
 struct GradientPairArgs
 {
-    const WT* grad;            //!< K planes of `total` samples
-    WT* out;                   //!< K planes; nullptr: only the partners' sums are wanted
-    const WT* valid;           //!< nullptr, or one 0/1 plane
+    const WT* grad;            //!< K planes of `total` samples; the taps' delta follow its line stride
+    const WT* valid;           //!< nullptr, or one 0/1 plane laid out as a plane of `grad`
     size_t total;
-    ptrdiff_t lineStart;
+    ptrdiff_t lineStart;       //!< the line's first sample in `grad` and `valid`
+    WT* out;                   //!< the line's first sample in plane 0 of the result (K planes
+                               //!< `outTotal` apart); nullptr: only the partners' sums are wanted
+    size_t outTotal;
     int K, width, x0, x1;      //!< x0 = 0, x1 = width: whole lines
     TapRow<WT> taps;           //!< the half window's taps for this line (delta, dx, logWeight)
     WT* const* partner;        //!< partner[d]: the sums of line y + d, K + 1 rows (weights, then the

@@ -535,7 +535,7 @@ struct GradientPairStage
     const T* grad;
     T* out;
     const T* valid;
-    const size_t total;
+    const size_t total, outTotal;
     const T* logWeight;
     T* const* tapPartner;
     const T* ownPartner;
@@ -546,7 +546,7 @@ struct GradientPairStage
     int xs;
 
     explicit GradientPairStage(const GradientPairArgs<T>& a)
-        : grad(a.grad), out(a.out), valid(a.valid), total(a.total), logWeight(a.taps.logWeight),
+        : grad(a.grad), out(a.out), valid(a.valid), total(a.total), outTotal(a.outTotal), logWeight(a.taps.logWeight),
           tapPartner(a.tapPartner), ownPartner(a.partner[0]), stride((size_t)a.partnerStride),
           count(a.taps.count), scale(O::all(a.rangeScale)) {}
 
@@ -598,14 +598,14 @@ struct GradientPairStage
         }
     }
 
-    CV_ALWAYS_INLINE void finish(ptrdiff_t base, int m)
+    CV_ALWAYS_INLINE void finish(ptrdiff_t, int m)
     {
         if (!OWN)
             return;
         const T* p = ownPartner + xs;
         const V total_ = sum + O::load(p);
         for (int k = 0; k < K; k++)
-            storeLanes<O>(out + (size_t)k * total + base,
+            storeLanes<O>(out + (size_t)k * outTotal + xs,
                           cen[k] + (O::load(p + (k + 1) * stride) - acc[k]) / total_, m);
     }
 };

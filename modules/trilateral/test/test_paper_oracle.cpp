@@ -336,7 +336,7 @@ const std::vector<SignalCase>& signalCases()
         {"1-D column, piecewise-linear", {2200, 1}, CV_8U, 2, PIECEWISE_LINEAR, 0.0, 3.0},
         {"1-D row, piecewise-linear slightly noisy", {1, 2100}, CV_16U, 4, PIECEWISE_LINEAR, 0.01, 4.0},
         {"2-D, smooth slightly noisy", {48, 52}, CV_32F, 3, SMOOTH, 0.01, 3.0},
-        {"2-D, piecewise-linear noisy", {48, 56}, CV_8U, 1, PIECEWISE_LINEAR, 0.03, 2.5},
+        {"2-D, piecewise-linear noisy", {48, 64}, CV_8U, 1, PIECEWISE_LINEAR, 0.03, 2.5},   // lines of 2 cache lines
         {"2-D, piecewise-linear", {40, 44}, CV_16U, 2, PIECEWISE_LINEAR, 0.0, 3.0},
         {"2-D, smooth noisy", {56, 48}, CV_64F, 4, SMOOTH, 0.03, 2.0},
         {"2-D, long lines, piecewise-linear slightly noisy", {3, 2100}, CV_32F, 1, PIECEWISE_LINEAR, 0.01, 2.0},

@@ -128,6 +128,14 @@ TEST(Trilateral_Tiled, missing_samples_equal_untiled)
         expectTiledEqualsUntiled(src, 2.0, tile, false);
         expectTiledEqualsUntiled(src, 2.0, tile, true);
     }
+    // A width of 96 floats, a multiple of two cache lines: the gradient pair smoothing then reads
+    // copies of the gradient and validity planes at a longer line stride, while most tiles' boxes
+    // (widths 45 to 93) are read in place.
+    Mat gray = structuredSignal({50, 96}, CV_32FC1, 16);
+    gray.at<float>(7, 40) = nan;
+    gray.at<float>(30, 95) = inf;
+    for (int tile : {16, 40})
+        expectTiledEqualsUntiled(gray, 2.0, tile, false);
 }
 
 TEST(Trilateral_Tiled, both_tunings_and_overrides)
