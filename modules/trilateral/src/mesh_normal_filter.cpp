@@ -10,6 +10,7 @@
 #include "mesh_stages.hpp"
 
 #include "opencv2/core/hal/hal.hpp"
+#include "opencv2/core/utils/tls.hpp"
 
 namespace cv {
 namespace trilateral {
@@ -101,9 +102,23 @@ void filterFaceNormals(const Topology& t, const FaceGeometry& g, const Trilatera
         F[f] = Face{g.centroid[f], g.normal[f], g.valid[f] != 0};
     // Each face's region depends on its own N_theta alone (and on the input normals), so both
     // steps run face by face, the region search reusing the window that Eqs. 4-5 found.
+    // One scratch per thread for all its stripes (the tags, f and -2 - f, are unique per centre):
+    // a fresh one per stripe cost more in zeroed pages than the stripe's own work on a large mesh.
+    struct FaceScratch
+    {
+        Scratch s = Scratch(0);
+        std::vector<int> inWindow;
+    };
+    TLSData<FaceScratch> scratch;
     parallel_for_(Range(0, nf), [&](const Range& range) {
-        Scratch s(nf);
-        std::vector<int> inWindow(nf, -1);
+        FaceScratch& fs = scratch.getRef();
+        if (fs.inWindow.empty())
+        {
+            fs.s.mark.assign(nf, -1);
+            fs.inWindow.assign(nf, -1);
+        }
+        Scratch& s = fs.s;
+        std::vector<int>& inWindow = fs.inWindow;
         for (int f = range.start; f < range.end; f++)
         {
             if (!F[f].valid)

@@ -8,6 +8,8 @@
 #include "precomp.hpp"
 #include "mesh_stages.hpp"
 
+#include "opencv2/core/utils/tls.hpp"
+
 namespace cv {
 namespace trilateral {
 
@@ -61,10 +63,20 @@ void vertexResiduals(const Topology& t, const std::vector<Vec3d>& X, const std::
         offset[v] = X[v] - c * (1.0 / A.count(v));
     }
     out.assign(nv, Residual());
-    parallel_for_(Range(0, nv), [&](const Range& range) {
-        // Row v of (I - A)^2 = I - 2 A + A^2, accumulated over the two rings of v.
-        std::vector<double> row(nv, 0.0);
+    // Row v of (I - A)^2 = I - 2 A + A^2, accumulated over the two rings of v, in one row per
+    // thread (cleared after each vertex).
+    struct Row
+    {
+        std::vector<double> row;
         std::vector<int> touched;
+    };
+    TLSData<Row> rows;
+    parallel_for_(Range(0, nv), [&](const Range& range) {
+        Row& rw = rows.getRef();
+        if (rw.row.empty())
+            rw.row.assign(nv, 0.0);
+        std::vector<double>& row = rw.row;
+        std::vector<int>& touched = rw.touched;
         for (int v = range.start; v < range.end; v++)
         {
             bool ok = interior[v];

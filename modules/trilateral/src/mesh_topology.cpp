@@ -269,34 +269,40 @@ Topology buildTopology(InputArray facesArr, const std::vector<Vec3d>& X)
 void computeFaceGeometry(const Topology& topo, const std::vector<Vec3d>& X, FaceGeometry& g)
 {
     const int nf = (int)topo.faces.size();
-    g.normal.assign(nf, Vec3d());
+    g.normal.resize(nf);
     g.centroid.resize(nf);
-    g.area.assign(nf, 0.0);
-    g.valid.assign(nf, 0);
-    for (int f = 0; f < nf; f++)
-    {
-        const Vec3i& v = topo.faces[f];
-        const Vec3d &a = X[v[0]], &b = X[v[1]], &c = X[v[2]];
-        g.centroid[f] = (a + b + c) * (1.0 / 3.0);
-        if (topo.active[f])
-            g.valid[f] = faceNormal(a, b, c, g.normal[f], g.area[f]);
-    }
+    g.area.resize(nf);
+    g.valid.resize(nf);
+    // Face by face: the same for any number of threads.
+    parallel_for_(Range(0, nf), [&](const Range& r) {
+        for (int f = r.start; f < r.end; f++)
+        {
+            const Vec3i& v = topo.faces[f];
+            const Vec3d &a = X[v[0]], &b = X[v[1]], &c = X[v[2]];
+            g.centroid[f] = (a + b + c) * (1.0 / 3.0);
+            g.normal[f] = Vec3d();
+            g.area[f] = 0.0;
+            g.valid[f] = topo.active[f] && faceNormal(a, b, c, g.normal[f], g.area[f]);
+        }
+    }, std::max(1, std::min(nf / 4096, 16)));
 }
 
 void areaWeightedVertexNormals(const Topology& topo, const FaceGeometry& g, const std::vector<Vec3d>& faceNormals,
                                std::vector<Vec3d>& n)
 {
-    n.assign(topo.numVertices, Vec3d());
-    for (int v = 0; v < topo.numVertices; v++)
-    {
-        Vec3d s;
-        for (const int* f = topo.vertexFaces.begin(v); f != topo.vertexFaces.end(v); ++f)
-            if (g.valid[*f])
-                s += faceNormals[*f] * g.area[*f];
-        const double len = norm(s);
-        if (len > 0)
-            n[v] = s * (1.0 / len);
-    }
+    const int nv = topo.numVertices;
+    n.resize(nv);
+    parallel_for_(Range(0, nv), [&](const Range& r) {
+        for (int v = r.start; v < r.end; v++)
+        {
+            Vec3d s;
+            for (const int* f = topo.vertexFaces.begin(v); f != topo.vertexFaces.end(v); ++f)
+                if (g.valid[*f])
+                    s += faceNormals[*f] * g.area[*f];
+            const double len = norm(s);
+            n[v] = len > 0 ? s * (1.0 / len) : Vec3d();
+        }
+    }, std::max(1, std::min(nv / 4096, 16)));
 }
 
 double meanEdgeLength(const Topology& topo, const FaceGeometry& g, const std::vector<Vec3d>& X)
