@@ -196,7 +196,7 @@ const double kReferenceNoise = 0.3;         //!< the noise at which the fit weig
 const double kFitNormalWeight = 0.3;
 const double kFitTangentWeight = 1.0;
 const double kMembraneWeight = 4.0;         //!< weight of the tangential membrane term of the fit
-const int kLeastSquaresPasses = 4, kClosedFormPasses = 2;
+const int kLeastSquaresPasses = 6, kClosedFormPasses = 2;
 const double kImpulseThreshold = 4.0;       //!< an impulse's residual, in deviations of the noise
 const double kImpulseFit = 0.7;             //!< share of the residual energy an impulse's pattern must explain
 const double kImpulseShapePower = 0.5;     //!< the bar's rise with the fine over the white noise estimate

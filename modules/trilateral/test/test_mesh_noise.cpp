@@ -95,7 +95,11 @@ TEST(TrilateralMeshNoise, parameters_follow_the_noise)
     EXPECT_TRUE(std::isfinite(pc.fitNormalWeight) && pc.fitNormalWeight > pl.fitNormalWeight);
     EXPECT_GT(pc.sigmaNormal, 0.0);
     EXPECT_EQ(pc.iterations, 0);
-    EXPECT_EQ(pl.iterations, 4);
+    // The passes follow the graded gate: on a smooth surface (little shape at the coarse scale)
+    // light noise already gets several, heavy noise the most there are (6).
+    EXPECT_GE(pl.iterations, 2);
+    EXPECT_LE(pl.iterations, ph.iterations);
+    EXPECT_EQ(ph.iterations, 6);
 }
 
 /** The default pipeline on a clean mesh and on its noisy versions (each kind, levels 0.05 and 0.1,

@@ -84,7 +84,7 @@ in normalNoise and distanceNoise, which report the estimate):
   is not noisy for that); fitMembraneWeight 4;
 - at least 0.01 edge lengths of noise is assumed, so that a noise-free mesh gets finite
   parameters (and its vertices held 900 times as firmly as at the reference noise, 0.3);
-- iterations (at most): 4 for the least-squares pipeline, which stops earlier when a pass moves
+- iterations (at most): 6 for the least-squares pipeline, which stops earlier when a pass moves
   no vertex by more than 0.001 local edge lengths; 2 for the closed form; none for either when
   \f$\hat\nu\f$ is 0 (no noise beyond the tessellation's own: the output is the input after the
   impulse removal); for the least-squares pipeline, pass n runs only when \f$\hat\nu\f$ is at
