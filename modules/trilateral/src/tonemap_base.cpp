@@ -605,20 +605,23 @@ struct HalfBoxes
 
 /** Scratch of one thread of the upsampling for a run of up to kChunk pixels of a row (x0 .. x0 + W - 1):
 per candidate (up to 16 tilted planes, then up to 2 x 16 minority levels) its value, prior weight,
-exponent and half-box residual per pixel, and whether the pixel is near a bend. A run, not a whole
+exponent and half-box residual per pixel, for the planes their squared distance from the smooth
+reference, and whether the pixel is near a bend. A run, not a whole
 row: the 4 x 48 scratch rows of a wide image outgrow the L2 cache, and a run without a pixel near a
 bend skips the half-box test. */
 struct UpsampleRow
 {
     static constexpr int kCandidates = 48;
     static constexpr int kChunk = 128;
-    std::vector<float> value, prior, expo, fit, accW, accP, d, a, b;
+    static constexpr int kPlanes = 16;
+    std::vector<float> value, prior, expo, fit, offRef, accW, accP, d, a, b;
     bool active[kCandidates];          // whether any pixel of the run has the candidate (prior > 0)
     const uchar* nearBend = nullptr;   // of the run's pixels
     int x0 = 0, W = 0;                 // the run: its first pixel and its length
     UpsampleRow()
         : value(kCandidates * (size_t)kChunk), prior(kCandidates * (size_t)kChunk), expo(kCandidates * (size_t)kChunk),
-          fit(kCandidates * (size_t)kChunk), accW(kChunk), accP(kChunk), d(kChunk), a(kChunk), b(kChunk)
+          fit(kCandidates * (size_t)kChunk), offRef(kPlanes * (size_t)kChunk), accW(kChunk), accP(kChunk), d(kChunk),
+          a(kChunk), b(kChunk)
     {}
     float* at(std::vector<float>& v, int c) { return &v[(size_t)c * kChunk]; }
 };
@@ -626,10 +629,11 @@ struct UpsampleRow
 /** The candidates of one tap (row `i` of the reduced image, tap column `b`): the cell's tilted
 plane in slot `c` and its two minority levels in slots `m` and `m + 1`, each with its prior weight
 (the B-spline weight times the share of the cell it stands for), its value at the pixel, the exponent
-of the range Gaussian of the pixel's value against it, and, near a bend, its half-box residual. */
-void tapCandidates(const float* L, const float* B, const Vec2f* S, const Vec4f* M, const ColumnTaps& taps, int b,
-                   float wv, float dv, float negInv, float invFactor, const HalfBoxes* boxes, int c, int m,
-                   UpsampleRow& r)
+of the range Gaussian of the pixel's value against it, the plane's squared distance from the smooth
+reference `ref` of the run's pixels, and, near a bend, its half-box residual. */
+void tapCandidates(const float* L, const float* ref, const float* B, const Vec2f* S, const Vec4f* M,
+                   const ColumnTaps& taps, int b, float wv, float dv, float negInv, float invFactor,
+                   const HalfBoxes* boxes, int c, int m, UpsampleRow& r)
 {
     const int W = r.W;
     const size_t row = (size_t)b * taps.width + r.x0;
@@ -637,6 +641,7 @@ void tapCandidates(const float* L, const float* B, const Vec2f* S, const Vec4f* 
     const float* du = &taps.offset[row];
     const float* cw = &taps.weight[row];
     float *pv = r.at(r.value, c), *pp = r.at(r.prior, c), *pe = r.at(r.expo, c), *pf = r.at(r.fit, c);
+    float* pr = r.at(r.offRef, c);
     float *av = r.at(r.value, m), *ap = r.at(r.prior, m), *ae = r.at(r.expo, m), *af = r.at(r.fit, m);
     float *bv = r.at(r.value, m + 1), *bp = r.at(r.prior, m + 1), *be = r.at(r.expo, m + 1), *bf = r.at(r.fit, m + 1);
     // Most cells have no minorities: a minority slot that no pixel of the run has is marked
@@ -663,6 +668,8 @@ void tapCandidates(const float* L, const float* B, const Vec2f* S, const Vec4f* 
         pv[x] = p;
         pp[x] = sw * (1.f - q[1] - q[3]);
         pe[x] = d * d * negInv;
+        const float dr = p - ref[x];
+        pr[x] = dr * dr;
     }
     for (int k = 0; k < 2; k++)
     {
@@ -729,11 +736,41 @@ exp(-n (e - e0) / (2 (e0 + noise^2))) with n the pixels of a box: the residual o
 stands for the texture, and a plane that fits the pixels on neither side of the pixel (the plane of
 a cell across the bend) is let go even where it passes close to the pixel's own value. For the
 minority levels the factor is at least exp(-minorityCap): a structure narrower than a half-box
-fits none of them, and its pixels must keep their own level. */
-void weighCandidates(const float* L, float self, float boxN, float noise2, float minorityCap, int planes, int used,
-                     UpsampleRow& r)
+fits none of them, and its pixels must keep their own level.
+
+Away from bends each plane is also weighed by exp(-min(referenceCap, (r - r0) refInv)), r its squared
+distance from the smooth reference at the pixel and r0 the smallest of the pixel's planes: beside a
+gentle bend (one below the bend test's threshold) the plane of a cell on the other side, continued
+past the bend, lies within the texture of the pixel's value, but off the reference, which follows the
+samples on either side of the bend; on a ramp or a plateau the reference is exact and every plane
+that fits it keeps its weight. The cap keeps a plane the pixel's own value clearly chooses (beside a
+step the reference is half-way between the two sides). */
+void weighCandidates(const float* L, float self, float boxN, float noise2, float minorityCap, float refInv,
+                     float referenceCap, int planes, int used, UpsampleRow& r)
 {
     const int W = r.W;
+    float* nearest = r.accW.data();   // scratch before the sums start
+    for (int x = 0; x < W; x++)
+        nearest[x] = FLT_MAX;
+    for (int c = 0; c < planes; c++)
+    {
+        if (!r.active[c])
+            continue;
+        const float *q = r.at(r.offRef, c), *p = r.at(r.prior, c);
+        for (int x = 0; x < W; x++)
+            if (p[x] > 0.f)
+                nearest[x] = std::min(nearest[x], q[x]);
+    }
+    for (int c = 0; c < planes; c++)
+    {
+        if (!r.active[c])
+            continue;
+        const float* q = r.at(r.offRef, c);
+        float* e = r.at(r.expo, c);
+        for (int x = 0; x < W; x++)
+            if (!r.nearBend[x])
+                e[x] -= std::min(referenceCap, (q[x] - nearest[x]) * refInv);
+    }
     float* best = r.accW.data();   // scratch before the sums start
     float* scale = r.accP.data();
     for (int x = 0; x < W; x++)
@@ -803,7 +840,8 @@ Mat bendCells(const Mat& lowBase, const Mat& lowSlopes, double threshold)
 }
 
 void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& lowMinority, const Mat& bends,
-                          const Mat& guide, int factor, Mat& base, double range, double selfWeight, double boxNoise)
+                          const Mat& guide, int factor, Mat& base, double range, double selfWeight, double boxNoise,
+                          double referenceRange)
 {
     CV_Assert(lowBase.type() == CV_32FC1 && lowSlopes.type() == CV_32FC2 && lowMinority.type() == CV_32FC4 &&
               bends.type() == CV_8UC1 && guide.type() == CV_32FC1);
@@ -818,11 +856,14 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
     const float negInv = (float)(-1.0 / (2.0 * range * range));
     const float self = (float)selfWeight;
     const float noise2 = (float)(boxNoise * boxNoise);
+    CV_Assert(referenceRange > 0);
+    const float refInv = (float)(1.0 / (2.0 * referenceRange * referenceRange));
     // Rows are independent: the result does not depend on the number of threads.
     parallel_for_(Range(0, H), [&](const Range& rows) {
         UpsampleRow r;
         HalfBoxes boxes(radius, W);
         std::vector<uchar> nearBend(W);
+        std::vector<float> refRow(W), refW(W);
         for (int y = rows.start; y < rows.end; y++)
         {
             const double v = (y - 0.5 * (factor - 1)) / factor;
@@ -856,6 +897,30 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
             int taps4 = 0;
             for (int a = 0; a < 4; a++)
                 taps4 += (i0 - 1 + a >= 0 && i0 - 1 + a < h) ? 4 : 0;
+            // The reference: the cubic B-spline approximation of the reduced base at the pixel (the
+            // samples' values, without their tilts), smooth and exact on ramps and plateaus.
+            std::fill(refRow.begin(), refRow.end(), 0.f);
+            std::fill(refW.begin(), refW.end(), 0.f);
+            for (int a = 0; a < 4; a++)
+            {
+                const int i = i0 - 1 + a;
+                if (i < 0 || i >= h)
+                    continue;
+                const float* B = lowBase.ptr<float>(i);
+                for (int b = 0; b < 4; b++)
+                {
+                    const int* idx = &taps.index[(size_t)b * W];
+                    const float* cw = &taps.weight[(size_t)b * W];
+                    for (int x = 0; x < W; x++)
+                    {
+                        const float sw = wv[a] * cw[x];
+                        refRow[x] += sw * B[idx[x]];
+                        refW[x] += sw;
+                    }
+                }
+            }
+            for (int x = 0; x < W; x++)
+                refRow[x] = refW[x] > 0.f ? refRow[x] / refW[x] : L[x];
             float* out = base.ptr<float>(y);
             for (int x0 = 0; x0 < W; x0 += UpsampleRow::kChunk)
             {
@@ -873,11 +938,12 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
                         continue;
                     const float dv = (float)((y - cellCentre(i, factor, H)) / factor);
                     for (int b = 0; b < 4; b++, c++)
-                        tapCandidates(L + x0, lowBase.ptr<float>(i), lowSlopes.ptr<Vec2f>(i), lowMinority.ptr<Vec4f>(i),
-                                      taps, b, wv[a], dv, negInv, 1.f / factor, runBend ? &boxes : nullptr, c,
-                                      taps4 + 2 * c, r);
+                        tapCandidates(L + x0, &refRow[x0], lowBase.ptr<float>(i), lowSlopes.ptr<Vec2f>(i),
+                                      lowMinority.ptr<Vec4f>(i), taps, b, wv[a], dv, negInv, 1.f / factor,
+                                      runBend ? &boxes : nullptr, c, taps4 + 2 * c, r);
                 }
-                weighCandidates(L + x0, self, boxes.box[0].n, noise2, (float)kMinorityBoxCap, c, 3 * c, r);
+                weighCandidates(L + x0, self, boxes.box[0].n, noise2, (float)kMinorityBoxCap, refInv,
+                                (float)kUpsampleReferenceCap, c, 3 * c, r);
                 for (int x = 0; x < r.W; x++)
                     out[x0 + x] = r.accP[x] / r.accW[x];
             }
@@ -921,7 +987,8 @@ int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta,
     const double selfWeight = 1.0 / (2.0 * CV_PI * sigmaSpace * sigmaSpace);
     const Mat bends = bendCells(lowBase, slopes, kBendThreshold * sigmaRange);
     upsampleTiltedPlanes(lowBase, slopes, low.minority, bends, logLum, factor, base, kUpsampleRangeFactor * sigmaRange,
-                         selfWeight, kUpsampleBoxNoise * sigmaRange);
+                         selfWeight, kUpsampleBoxNoise * sigmaRange,
+                         kUpsampleReferenceFactor * kUpsampleRangeFactor * sigmaRange);
     upsampleMs = msSince(t1);
     return factor;
 }

@@ -30,6 +30,11 @@ constexpr double kBendThreshold = 0.4;
 constexpr double kUpsampleBoxNoise = 0.01;
 //! Near a bend: the half-box test lowers a minority level's weight by at most exp(-kMinorityBoxCap).
 constexpr double kMinorityBoxCap = 2.0;
+//! Away from bends: the Gaussian of a plane's distance from the smooth reference (upsampleTiltedPlanes),
+//! in units of the upsampling's range Gaussian.
+constexpr double kUpsampleReferenceFactor = 0.25;
+//! ... which lowers a plane's weight by at most exp(-kUpsampleReferenceCap).
+constexpr double kUpsampleReferenceCap = 2.0;
 
 //! A cell's sample comes from one half of its tent where that half's line fits the tent's profile
 //! (along an axis) this many times better than the whole tent's line (reduceRobust).
@@ -111,7 +116,12 @@ their own shares, so that a structure narrower than a cell, or the narrow side o
 it, has samples of its own level. At the pixels that have a bend cell among their taps, each
 candidate is also weighed by how well it fits the pixels of the best of the pixel's four half-boxes
 (left, right, up, down; one cell deep), against the best-fitting candidate: beside a bend the plane
-of the cell across it passes close to the pixel but fits neither side's pixels.
+of the cell across it passes close to the pixel but fits neither side's pixels. At the other pixels
+each plane is also weighed by a Gaussian (`referenceRange`, relative to the pixel's nearest plane,
+the factor at least exp(-kUpsampleReferenceCap)) of its distance from a smooth reference, the cubic
+B-spline approximation of the samples' values at the pixel: exact on ramps and plateaus, it tells
+beside a gentle bend (below the bend test's threshold) the plane of a cell across the bend, which
+lies within the texture of the pixel's value there, from the planes of the pixel's own side.
 
 @param lowBase CV_32FC1 reduced-resolution base, one sample per cell of factor x factor pixels.
 @param lowSlopes CV_32FC2 tilt (d/dx, d/dy) per reduced sample, in log units per reduced sample.
@@ -123,9 +133,11 @@ of the cell across it passes close to the pixel but fits neither side's pixels.
 @param range standard deviation of the range Gaussian.
 @param selfWeight weight of the pixel's own value.
 @param boxNoise noise floor (RMS per pixel) of the half-box residuals.
+@param referenceRange standard deviation of the Gaussian of a plane's distance from the reference.
 */
 void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& lowMinority, const Mat& bends,
-                          const Mat& guide, int factor, Mat& base, double range, double selfWeight, double boxNoise);
+                          const Mat& guide, int factor, Mat& base, double range, double selfWeight, double boxNoise,
+                          double referenceRange);
 
 /** Trilateral base of a CV_32FC1 log-luminance image (see TonemapTrilateral): reduceRobust,
 reducedTrilateral, planeSlopes, bendCells, upsampleTiltedPlanes. `reduction` is the reduction factor, 0 for

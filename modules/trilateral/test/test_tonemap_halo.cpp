@@ -183,12 +183,12 @@ const double kContrasts[] = { 1.6094379, 4.0, 4.6051702 };   // ln 5, the defaul
 const double kCornerBound = 0.7;
 
 // The bar asked for is halo <= max(0.25 x bilateral, 0.005) on every ramp and ridge. It is met by
-// the ramps, ridges and valleys 24 px wide (0.05 to 0.15 of the bilateral base's bands), the
-// 5-decade ramp (0.06 to 0.17), the 96-px ramps and ridges of 3 decades (0.17 to 0.23), the ramp
-// beside a step, the 6-px ramps and the 6-px ridges (0.09 to 0.12, or under 0.005). It is not met
-// by the 96-px ramp of 2 decades at ln 5 (0.33 to 0.34; under 0.005 at 4 and ln 100), nor by the
-// gentlest ramp (384 px: 0.63 to 0.79). The bounds below are what the method holds with a margin,
-// so that a change that brings the old bands back fails; the README has the table this test prints.
+// the ramps, ridges and valleys 24 px wide (0.05 to 0.12 of the bilateral base's bands), the
+// 5-decade ramp (0.07 to 0.16), the 96-px ramps and ridges of 3 decades (0.16 to 0.21), the 96-px
+// ramp of 2 decades (0.14 to 0.21 at ln 5, under 0.005 at 4 and ln 100), the ramp beside a step,
+// the 6-px ramps and the 6-px ridges (under 0.005). It is not met by the gentlest ramp (384 px:
+// 0.64 to 0.79). The bounds below are what the method holds with a margin, so that a change that
+// brings the old bands back fails; the README has the table this test prints.
 double allowedHalo(const std::string& name, double bilateral)
 {
     static const struct
@@ -196,7 +196,7 @@ double allowedHalo(const std::string& name, double bilateral)
         const char* scene;
         double ratio;
     } bounds[] = { { "ramp 24 px, 5 dec", 0.25 }, { "24 px + step", 0.15 }, { " 24 px", 0.25 }, { "ramp 6 px", 0.25 },
-                   { "ridge 6 px", 0.25 }, { "96 px, 2 dec", 0.45 }, { " 96 px", 0.3 }, { " 384 px", 0.95 },
+                   { "ridge 6 px", 0.25 }, { "96 px, 2 dec", 0.3 }, { " 96 px", 0.3 }, { " 384 px", 0.95 },
                    { " 1 px", 0.25 } };
     for (const auto& b : bounds)
         if (name.find(b.scene) != std::string::npos)
