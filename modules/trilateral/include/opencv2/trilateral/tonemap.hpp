@@ -117,7 +117,13 @@ box, by \f$\exp(-n\,(e - e_0) / 2(e_0 + (0.01\,\sigma_s)^2))\f$, a likelihood ra
 candidate's residual standing for the texture. The plane of the pixel's own side fits the box on
 that side; the plane over the bend fits none. For the minority levels the factor is at least
 \f$e^{-2}\f$, so that a structure narrower than a half-box, which no candidate fits over a box,
-keeps its own level. Away from bends the weights are those above.
+keeps its own level. Away from bends each plane is instead further weighted by
+\f$\exp(-\min(2, (r - r_0) / 2\sigma_r^2))\f$, with \f$r\f$ its squared distance at the pixel from
+the cubic B-spline approximation of the samples' values (the same 4 x 4 weights, without the tilts),
+\f$r_0\f$ the smallest over the pixel's planes and \f$\sigma_r = 0.25 \cdot 0.35\,\sigma_s\f$: that
+approximation is exact on ramps and plateaus, and beside a bend too gentle for the test above it
+lies with the pixel's own side, while the plane of a cell across the bend, continued past it, lies
+within the texture of the pixel's value but off it.
 With \f$f = 1\f$ (\f$\sigma_{c\theta}\f$ below 4.5 pixels, or setReductionFactor(1)) the filter
 runs at full resolution.
 
@@ -127,12 +133,13 @@ image, and the reduction (tent, inliers, one-sided samples at bends, minorities)
 upsampling (its tilts, minority samples and range scale) are this module's; the gradient range has
 the lower bounds above. On synthetic scenes (test_tonemap_halo.cpp prints the table) steps leave
 bands below 0.5% of the compressed contrast; ramps, ridges and valleys of 3 or 5 decades over 24 px
-leave 0.05 to 0.17 of the bands of a bilateral base at 1 MP and at 0.26 MP, 96-px ramps and ridges
-of 3 decades about a fifth, 6-px ramps and ridges about a tenth; but a 2-decade ramp over 96 px
-leaves a third of them, a very gentle ramp (3 decades over 55 samples) 0.6 to 0.8 times, where a
+leave 0.05 to 0.16 of the bands of a bilateral base at 1 MP and at 0.26 MP, 96-px ramps and ridges
+of 2 or 3 decades 0.14 to 0.21, 6-px ramps and ridges under 0.5%; but a very gentle ramp (3 decades
+over 55 samples) leaves 0.6 to 0.8 times them, where a
 full-resolution filter leaves none; and how well a ramp narrower than a few cells is followed
 depends on where it falls in the cells (one position of seven of a 5-decade ramp over 24 px at
-1 MP: 0.57 times). The half-box test near bends is this module's as well.
+1 MP: 0.56 times). The half-box test near bends and the reference weight away from them are this
+module's as well.
 
 **Input.** CV_32FC3 linear BGR as for the other cv::Tonemap classes; CV_32FC1 (luminance only)
 and CV_32FC4 (BGRA, alpha ignored) are accepted too. The output is CV_32FC3 in [0, 1] (three
