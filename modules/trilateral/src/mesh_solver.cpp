@@ -191,7 +191,8 @@ int fitVerticesToNormals(const Topology& t, const std::vector<uchar>& validFaces
         const Matx33d mm = m * m.t();
         const double k = s.weight.empty() ? 1.0 : s.weight[i];
         const double inv2 = k / (s.scale[i] * s.scale[i]);
-        sys.W[i] = (mm * s.normalWeight + (Matx33d::eye() - mm) * s.tangentWeight) * inv2;
+        sys.W[i] = (mm * std::max(s.normalWeight, kMinFitWeight)
+                    + (Matx33d::eye() - mm) * std::max(s.tangentWeight, kMinFitWeight)) * inv2;
         Matx33d D = sys.W[i];
         for (const int* f = t.vertexFaces.begin(i); f != t.vertexFaces.end(i); ++f)
         {

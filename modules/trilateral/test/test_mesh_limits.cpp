@@ -210,6 +210,37 @@ TEST(TrilateralMesh_Limits, huge_and_tiny_fit_weights)
     }
 }
 
+TEST(TrilateralMesh_Limits, tiny_fit_weights_on_a_flat_patch_stay_bounded)
+{
+    // On a flat patch every face normal is alike, so the edge terms do not hold a vertex along the
+    // surface: only the anchor weights do. Below their floor (0 included, which the stage takes)
+    // the fit would be singular; with it the vertices stay near the patch.
+    const Mesh m = addNoiseAlongZ(makeGrid(8), 0.2, 3);
+    const double extent = cv::norm(m.V, NORM_INF);
+    for (double w : {1e-9, 1e-300})
+    {
+        const Mat out = meshFiltered(m, TRILATERAL_MESH_SOLVER_LEAST_SQUARES, [&](TrilateralMeshFilter& f) {
+            f.setFitNormalWeight(w);
+            f.setFitTangentWeight(w);
+            f.setIterations(100);
+        });
+        ASSERT_TRUE(allFinite(out)) << w;
+        EXPECT_LE(cv::norm(out, NORM_INF), 2 * extent) << w;
+    }
+    Mat flat(m.F.rows, 3, CV_64F, Scalar(0.0));
+    flat.col(2).setTo(1.0);
+    for (double w : {0.0, 1e-300})
+    {
+        TrilateralMeshParams p;
+        p.fitNormalWeight = p.fitTangentWeight = w;
+        p.meanEdgeLength = 1.0;
+        Mat out;
+        stages::fitMeshToFaceNormals(m.V, m.F, flat, m.V, out, p);
+        ASSERT_TRUE(allFinite(out)) << w;
+        EXPECT_LE(cv::norm(out, NORM_INF), 2 * extent) << w;
+    }
+}
+
 // ---- The tone mapper ----------------------------------------------------------------------------
 
 //! A small HDR scene: a bright window in a dim room, with a gradient, 3 decades.

@@ -126,9 +126,10 @@ struct CV_EXPORTS_W_SIMPLE TrilateralMeshParams
     CV_PROP_RW int iterations;
     //! The TrilateralMeshSolver used (never TRILATERAL_MESH_SOLVER_AUTO in used parameters).
     CV_PROP_RW int solver;
-    //! Least-squares fit: weight of a vertex's motion along its normal, against the edge terms.
+    //! Least-squares fit: weight of a vertex's motion along its normal, against the edge terms;
+    //! values below 1e-6 act as 1e-6, so that the fit stays well posed on flat patches.
     CV_PROP_RW double fitNormalWeight;
-    //! Least-squares fit: weight of a vertex's motion across its normal.
+    //! Least-squares fit: weight of a vertex's motion across its normal; at least 1e-6 likewise.
     CV_PROP_RW double fitTangentWeight;
     //! Least-squares fit: weight of the membrane term, which evens the vertices out along the
     //! surface (see TRILATERAL_MESH_SOLVER_LEAST_SQUARES); 0 with TRILATERAL_TUNING_PAPER.
@@ -464,7 +465,8 @@ CV_EXPORTS void trilateralMeshFaceNormals(InputArray vertices, InputArray faces,
 
 /** @brief The least-squares fit of TRILATERAL_MESH_SOLVER_LEAST_SQUARES: positions starting at
 @p vertices whose edges are orthogonal to @p faceNormals (M x 3, zero rows ignored), anchored to
-@p anchor (layout of vertices) with the fitNormalWeight and fitTangentWeight of @p params, lengths
+@p anchor (layout of vertices) with the fitNormalWeight and fitTangentWeight of @p params (each at
+least 1e-6: 0 is taken, and acts as 1e-6), lengths
 in units of params.meanEdgeLength (when 0: of the mean length of the edges at each vertex of
 @p anchor), with the fitMembraneWeight of @p params, solved as in the filter (see
 TRILATERAL_MESH_SOLVER_LEAST_SQUARES). */
