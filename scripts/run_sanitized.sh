@@ -10,9 +10,12 @@
 # (default 20; 0 only runs the seed corpora); TRILATERAL_FUZZ_SEED, libFuzzer's seed (default 1;
 # 0 draws one); JOBS, parallel jobs (default: the number of CPUs).
 #
-# By default the fuzzing is a fixed sequence: seed 1, a fresh scratch corpus and a fixed number of
-# runs per target (about 20 s each on a 2-core machine), so the same code gives the same verdict
-# on every run of the test command. To search for new faults, draw seeds and fuzz longer:
+# By default the fuzzing starts the same way every time: seed 1, a fresh scratch corpus and a fixed
+# number of runs per target (about 20 s each on a 2-core machine). It is not a fixed sequence:
+# libFuzzer steers by hit counts, which the split of parallel loops changes from run to run, so
+# two runs drift apart after a few thousand executions and one may find what the other did not.
+# A fault found here prints its input in base64, so that the log alone reproduces it. To search
+# for new faults, draw seeds and fuzz longer:
 #   TRILATERAL_FUZZ_SEED=0 TRILATERAL_FUZZ_SECONDS=600 TRILATERAL_FUZZ_RUNS=-1 scripts/run_sanitized.sh
 # and add what it finds to fuzz/corpus/<target>/ once fixed.
 set -euo pipefail
@@ -58,7 +61,7 @@ if [ "$fuzz_seconds" -gt 0 ]; then
         # not depend on the last one; the repo's seeds are read only.
         work="$build/fuzz/corpus/$target"
         artifacts="$build/fuzz/artifacts"
-        rm -rf "$work"
+        rm -rf "$work" "$artifacts/$target-"*
         mkdir -p "$work" "$artifacts"
         # -rss_limit_mb and -timeout turn a memory blow-up or a hang into a finding; the targets
         # bound their input sizes so that valid inputs stay far below both.
@@ -71,6 +74,11 @@ if [ "$fuzz_seconds" -gt 0 ]; then
         if [ "$status" -ne 0 ]; then
             echo "=== $target found a fault (exit $status); input in $artifacts, log in $log" >&2
             tail -n 60 "$log" >&2
+            # The input itself: the build folder of a CI run is gone when its log is read.
+            # base64 -d > IN, then TRILATERAL_FUZZ_VERBOSE=1 build-sanitize/bin/TARGET IN.
+            for a in "$artifacts/$target-"*; do
+                [ -f "$a" ] && { echo "=== $(basename "$a"), base64:" >&2; base64 "$a" >&2; }
+            done
             exit 1
         fi
     done
