@@ -9,6 +9,7 @@ mean over all images and over the two halves (the first half was the one looked 
 constants, the second was not).
 
   /usr/bin/python3 scripts/eval_tonemap.py [--build build] [--shared ../shared] [--methods a,b,...]
+                                           [--digits 4]
 
 Needs Debian's python3 with numpy, cv2 and scipy (scripts/install_deps.sh installs them). Exits
 with a message, and status 0, when the evaluation data is absent.
@@ -34,6 +35,8 @@ def main():
     ap.add_argument("--shared", default=os.path.join(os.path.dirname(REPO), "shared"),
                     help="folder with data/hdr and tools/tmqi.py")
     ap.add_argument("--methods", default=",".join(METHODS), help="comma-separated methods of the sample")
+    ap.add_argument("--digits", type=int, default=4,
+                    help="decimals of the means (more to compare two versions closer than 1e-4)")
     args = ap.parse_args()
 
     hdr_dir = os.path.join(args.shared, "data", "hdr")
@@ -75,7 +78,7 @@ def main():
                          ("mean, tuning half (%d)" % len(tuning), tuning),
                          ("mean, untouched half (%d)" % len(untouched), untouched)):
         if names:
-            print("| **%s** | " % label + " | ".join("%.4f" % mean(names, m) for m in methods) + " |")
+            print("| **%s** | " % label + " | ".join("%.*f" % (args.digits, mean(names, m)) for m in methods) + " |")
     return 0
 
 
