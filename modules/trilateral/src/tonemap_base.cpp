@@ -871,42 +871,23 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
             float wv[4];
             cubicBSpline(v - i0, wv);
             const float* L = guide.ptr<float>(y);
-            // Pixels with a bend among their taps get the half-box test; the others keep the
-            // plain weights, so that texture away from bends is left alone.
+            // One walk over the pixels' 4 x 4 taps gives two things. Pixels with a bend among their
+            // taps get the half-box test; the others keep the plain weights, so that texture away
+            // from bends is left alone. The reference is the cubic B-spline approximation of the
+            // reduced base at the pixel (the samples' values, without their tilts), smooth and
+            // exact on ramps and plateaus.
             std::fill(nearBend.begin(), nearBend.end(), (uchar)0);
-            bool anyBend = false;
-            for (int a = 0; a < 4; a++)
-            {
-                const int i = i0 - 1 + a;
-                if (i < 0 || i >= h || wv[a] == 0.f)
-                    continue;
-                const uchar* bendRow = bends.ptr<uchar>(i);
-                for (int b = 0; b < 4; b++)
-                {
-                    const int* idx = &taps.index[(size_t)b * W];
-                    const float* cw = &taps.weight[(size_t)b * W];
-                    for (int x = 0; x < W; x++)
-                        if (bendRow[idx[x]] && cw[x] > 0.f)
-                            nearBend[x] = 1;
-                }
-            }
-            for (int x = 0; x < W && !anyBend; x++)
-                anyBend = nearBend[x] != 0;
-            if (anyBend)
-                boxes.compute(guide, y, L);
-            int taps4 = 0;
-            for (int a = 0; a < 4; a++)
-                taps4 += (i0 - 1 + a >= 0 && i0 - 1 + a < h) ? 4 : 0;
-            // The reference: the cubic B-spline approximation of the reduced base at the pixel (the
-            // samples' values, without their tilts), smooth and exact on ramps and plateaus.
             std::fill(refRow.begin(), refRow.end(), 0.f);
             std::fill(refW.begin(), refW.end(), 0.f);
+            int taps4 = 0;
             for (int a = 0; a < 4; a++)
             {
                 const int i = i0 - 1 + a;
                 if (i < 0 || i >= h)
                     continue;
+                taps4 += 4;
                 const float* B = lowBase.ptr<float>(i);
+                const uchar* bendRow = bends.ptr<uchar>(i);
                 for (int b = 0; b < 4; b++)
                 {
                     const int* idx = &taps.index[(size_t)b * W];
@@ -917,8 +898,17 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
                         refRow[x] += sw * B[idx[x]];
                         refW[x] += sw;
                     }
+                    if (wv[a] != 0.f)
+                        for (int x = 0; x < W; x++)
+                            if (bendRow[idx[x]] && cw[x] > 0.f)
+                                nearBend[x] = 1;
                 }
             }
+            bool anyBend = false;
+            for (int x = 0; x < W && !anyBend; x++)
+                anyBend = nearBend[x] != 0;
+            if (anyBend)
+                boxes.compute(guide, y, L);
             for (int x = 0; x < W; x++)
                 refRow[x] = refW[x] > 0.f ? refRow[x] / refW[x] : L[x];
             float* out = base.ptr<float>(y);
