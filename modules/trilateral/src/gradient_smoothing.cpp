@@ -44,13 +44,14 @@ void copyAtStride(const Field<WT>& src, int H, int W, int stride, Field<WT>& dst
 // the reachY lines above it for their contributions to its lines only (the taps that reach the
 // band), so every sample receives the same contributions in the same order wherever the bands
 // begin: the results depend neither on the bands nor on the threads.
-// The tap order (PairWindow): in line order, taps dx and dx + 1 update overlapping vectors of the
-// same partner line, and a load that overlaps a store still in flight waits until that store is
-// written (store-to-load forwarding fails); column order avoids that but jumps between lines at
-// every tap, and with more than two gradient planes, which lie a multiple of 4 KiB apart for
-// common image sizes and so share cache sets, those jumps evict the planes' lines. Column order
-// for one channel, line order for more (the faster of the two for each, measured at 1024x768
-// and 1024x512).
+// The tap order (PairWindow): taps dx and dx + 1 of a line update overlapping vectors of the same
+// partner line, and a load that overlaps a store still in flight waits until that store is
+// written (store-to-load forwarding fails). Line order therefore takes a line's taps kPairLineStep
+// apart (dx modulo 8 first), which leaves such pairs a few taps apart; column order separates them
+// by a whole column but jumps between lines at every tap, and with more than two gradient planes,
+// which lie a multiple of 4 KiB apart for common image sizes and so share cache sets, those jumps
+// evict the planes' lines. Column order for one channel, line order for more (the faster of the
+// two for each, measured at 1024x768 and 1024x512).
 //
 // Where lines lie a multiple of 128 bytes apart (widths of 1024 or 2048 floats, say), the lines
 // that a column of taps reads share a few L1 cache sets and evict each other; column order then

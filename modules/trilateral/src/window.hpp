@@ -65,9 +65,13 @@ struct LineTaps
 
 /** The half of the domain window of a 2-D signal over which the gradient smoothing visits each
 pair of samples once: the offsets (dy, dx) of Window with dy > 0, or dy = 0 and dx > 0, sorted by
-decreasing dy, then increasing dx (line order) or by increasing dx, then decreasing dy (column
-order: consecutive taps update the partner sums of different lines, GradientPairArgs). Taps with
-the same dy come by increasing dx in both. */
+decreasing dy, then by dx modulo kPairLineStep and increasing dx (line order: consecutive taps of a
+line are kPairLineStep apart where the line has them, so that with vectors of up to kPairLineStep
+lanes their partner sums do not overlap and a load does not wait for the store before it), or by
+increasing dx, then decreasing dy (column order: consecutive taps update the partner sums of
+different lines, GradientPairArgs). */
+enum { kPairLineStep = 8 };
+
 template<typename WT>
 struct PairWindow
 {
