@@ -9,6 +9,15 @@
 // leave the line, those taps are loaded lane by lane and the lanes outside get weight 0, so that
 // every sample goes through the same operations wherever it lies in its line.
 
+// GCC 12's AVX-512 headers make "undefined" vectors by self-initialisation, which its
+// -Wmaybe-uninitialized reports wherever this file inlines them (GCC bug 105593): thousands of
+// lines of false warnings per build. Silenced for this file only.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#define TRILATERAL_GCC_PR105593 1
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include "opencv2/core/hal/intrin.hpp"
 #include "kernels.hpp"
 #include <cmath>
@@ -787,3 +796,8 @@ const char* pathName()
 
 CV_CPU_OPTIMIZATION_NAMESPACE_END
 }}} // namespace cv::trilateral::kernels
+
+#ifdef TRILATERAL_GCC_PR105593
+#pragma GCC diagnostic pop
+#undef TRILATERAL_GCC_PR105593
+#endif
