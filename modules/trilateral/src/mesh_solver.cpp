@@ -205,8 +205,8 @@ int fitVerticesToNormals(const Topology& t, const std::vector<uchar>& validFaces
             D += sys.M[i];
             for (const int* w = t.vertexVertices.begin(i); w != t.vertexVertices.end(i); ++w)
             {
-                const double k = 1.0 / t.vertexVertices.count(*w);
-                D += sys.M[*w] * (k * k);
+                const double share = 1.0 / t.vertexVertices.count(*w);
+                D += sys.M[*w] * (share * share);
             }
         }
         sys.Dinv[i] = D.inv(DECOMP_CHOLESKY);

@@ -204,8 +204,8 @@ TEST(TrilateralMeshNoise, a_coarse_mesh_is_not_taken_for_noise)
     for (double level : {0.2, 0.5})
     {
         SCOPED_TRACE(level);
-        const Mesh noisy = addNoise(clean, NOISE_ALONG_NORMALS, level, 43);
-        EXPECT_NEAR(stages::estimateMeshNoise(noisy.V, noisy.F), level, 0.25 * level);
+        const Mesh heavy = addNoise(clean, NOISE_ALONG_NORMALS, level, 43);
+        EXPECT_NEAR(stages::estimateMeshNoise(heavy.V, heavy.F), level, 0.25 * level);
     }
 }
 

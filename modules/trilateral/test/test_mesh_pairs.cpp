@@ -84,7 +84,7 @@ TEST_P(TrilateralMeshPairs, default_parameters_denoise_without_shrinking)
     }
 }
 
-INSTANTIATE_TEST_CASE_P(Evaluation, TrilateralMeshPairs,
+TRILATERAL_INSTANTIATE_TEST_SUITE_P(Evaluation, TrilateralMeshPairs,
                         // scripts/eval_mesh.py --pairs
                         testing::Values(PairCase{"gd_Fandisk0.3", 3.49},
                                         PairCase{"gd_Fandisk0.7", 30.52},     // the most folds

@@ -36,6 +36,14 @@ struct SkipThrower
 #define GTEST_SKIP() ::opencv_test::SkipThrower() = ::opencv_test::SkipMessage()
 #endif
 
+// GoogleTest 1.10 renamed test cases to test suites and deprecated the old macro; OpenCV 4.6's
+// bundled copy has only the old one.
+#ifdef INSTANTIATE_TEST_SUITE_P
+#define TRILATERAL_INSTANTIATE_TEST_SUITE_P INSTANTIATE_TEST_SUITE_P
+#else
+#define TRILATERAL_INSTANTIATE_TEST_SUITE_P INSTANTIATE_TEST_CASE_P
+#endif
+
 namespace opencv_test {
 using namespace cv::trilateral;
 

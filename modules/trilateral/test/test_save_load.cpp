@@ -93,7 +93,7 @@ TEST_P(Trilateral_SaveLoadFormat, mesh_filter)
     EXPECT_EQ(g->getFitTangentWeight(), 2.0);
 }
 
-INSTANTIATE_TEST_CASE_P(/**/, Trilateral_SaveLoadFormat, testing::Values(".yml", ".json", ".xml"));
+TRILATERAL_INSTANTIATE_TEST_SUITE_P(/**/, Trilateral_SaveLoadFormat, testing::Values(".yml", ".json", ".xml"));
 
 TEST(Trilateral_SaveLoad, names_are_file_storage_keys)
 {
