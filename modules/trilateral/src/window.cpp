@@ -91,8 +91,6 @@ PairWindow<WT>::PairWindow(const Layout& L, double sigma, int radius, bool colum
         if (y > 0 || (y == 0 && x > 0))
             order.push_back(t);
     }
-    // In line order the taps of a line come by dx modulo kPairLineStep, then by dx, so that
-    // consecutive taps update vectors of the partner line that do not overlap (GradientPairArgs).
     const auto lineKey = [&](int t) { return ((w.dx[t] % kPairLineStep) + kPairLineStep) % kPairLineStep; };
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
         if (columnOrder && w.dx[a] != w.dx[b])
