@@ -14,15 +14,15 @@ namespace cv {
 namespace trilateral {
 namespace mesh {
 
-//! The least anchor weight the fit uses, in units of the edge terms' (lengths in local edge lengths).
+//! The least anchor weight the fit uses, in units of the edge terms' (lengths in local edge
+//! lengths). Both FitSettings weights act as at least this: below it (0 included) a vertex whose
+//! faces are coplanar could slide along them unchecked, and the system would be singular.
 const double kMinFitWeight = 1e-6;
 
 struct FitSettings
 {
     double normalWeight;            //!< weight of motion along the vertex normal, against the edge terms
-    double tangentWeight;           //!< weight of motion across the vertex normal
-    // Both weights act as at least kMinFitWeight: below it (0 included) a vertex whose faces are
-    // coplanar could slide along them unchecked, and the system would be singular.
+    double tangentWeight;           //!< weight of motion across the vertex normal (both: >= kMinFitWeight in effect)
     std::vector<double> scale;      //!< per vertex: lengths are measured in units of it (local edge length)
     std::vector<double> weight;     //!< per vertex: factor of both anchor weights; empty: 1
     double membraneWeight = 0;      //!< weight of the tangential membrane term
