@@ -44,6 +44,9 @@ set(OPENCV_TRILATERAL_PYTHON_INSTALL_DIR "${default_dir}" CACHE STRING "Install 
 message(STATUS "trilateral: Python binding for ${python}, installed into <prefix>/${OPENCV_TRILATERAL_PYTHON_INSTALL_DIR}")
 
 set(package_dir "${CMAKE_BINARY_DIR}/python/opencv_trilateral")
+# pybind11 links a module with -flto unless this is defined; a one-file binding gains nothing
+# from it, and GCC's link-time step then notes in every build log that it runs serially.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(_opencv_trilateral MODULE src/opencv_trilateral_python.cpp)
 target_link_libraries(_opencv_trilateral PRIVATE opencv_trilateral opencv_photo opencv_core)
 target_compile_features(_opencv_trilateral PRIVATE cxx_std_17)
