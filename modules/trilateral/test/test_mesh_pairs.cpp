@@ -84,10 +84,10 @@ TEST_P(TrilateralMeshPairs, default_parameters_denoise_without_shrinking)
     }
 }
 
+// scripts/eval_mesh.py --pairs
 TRILATERAL_INSTANTIATE_TEST_SUITE_P(Evaluation, TrilateralMeshPairs,
-                        // scripts/eval_mesh.py --pairs
-                        testing::Values(PairCase{"gd_Fandisk0.3", 3.49},
-                                        PairCase{"gd_Fandisk0.7", 30.52},     // the most folds
-                                        PairCase{"gd_Twelve0.5Impulsive", 6.92}));
+                                    testing::Values(PairCase{"gd_Fandisk0.3", 3.49},
+                                                    PairCase{"gd_Fandisk0.7", 30.52},     // the most folds
+                                                    PairCase{"gd_Twelve0.5Impulsive", 6.92}));
 
 }} // namespace opencv_test::<anonymous>
