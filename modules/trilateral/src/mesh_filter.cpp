@@ -196,8 +196,13 @@ TrilateralMeshParams deriveForMesh(const Input& in, const std::vector<Vec3d>& N,
     m.spread = sigma > 0 ? normalSpread(t, in.X, N, atVertex) : 0.0;
     // The closed form's constants were chosen with the fine-scale estimate alone.
     const double fine = positionNoise(t, in.X, N, edge);
+    // The fine estimate reads a clean tessellation's sampling and detail as noise (kDetailNoise);
+    // the estimate across scales takes the shape out itself (it reads 0 on clean CAD meshes).
     if (solver == TRILATERAL_MESH_SOLVER_CLOSED_FORM)
+    {
         m.noise = fine;
+        m.tessellationNoise = kDetailNoise;
+    }
     else
     {
         const double coarse = coarseScaleNoise(t, in.X, N, edge);

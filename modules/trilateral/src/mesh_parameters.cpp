@@ -366,7 +366,7 @@ double noiseToRemove(const MeshMeasures& m)
 {
     // What a clean tessellation reads as noise (its sampling, its fine detail) is not removed: the
     // variances subtract.
-    return std::sqrt(std::max(0.0, m.noise * m.noise - kDetailNoise * kDetailNoise));
+    return std::sqrt(std::max(0.0, m.noise * m.noise - m.tessellationNoise * m.tessellationNoise));
 }
 
 void setRanges(TrilateralMeshParams& p, double beta, int tuning, double noise, const TrilateralMeshParams& o)

@@ -204,7 +204,7 @@ const double kImpulsePlaneOffset = 2.0;     //!< an impulse's least offset from 
 const int kCoarseAveraging = 4;            //!< averagings of the coarse scale of the noise estimate
 const int kCoarseSamples = 8192;            //!< vertices at most whose coarse residual is measured
 const double kFineShapeShare = 0.11;        //!< fine-scale share of the shape's coarse-scale excess
-const double kDetailNoise = 0.04;           //!< noise a clean tessellation reads, in edges: not removed
+const double kDetailNoise = 0.04;          //!< noise a clean tessellation reads in the fine-scale estimate, in edges: not removed
 const int kImpulseRounds = 3;
 const double kShapeGate = 0.3;              //!< pass n runs only when the noise exceeds n times this share of the shape's coarse-scale excess
 const int kMaxIterations = 100;             //!< passes at most (TrilateralMeshFilter's limits)
@@ -235,9 +235,10 @@ struct MeshMeasures
     double tangentNoise = 0;    //!< tangentNoise, in local edge lengths
     double normalVariation = 0; //!< normalVariation of the input
     double coarseShape = 0;     //!< the coarse-scale excess sqrt(coarse^2 - fine^2) of the noise estimates, in local edge lengths
+    double tessellationNoise = 0;   //!< what a clean tessellation reads in `noise`: kDetailNoise for the fine-scale estimate, 0 across scales
 };
 
-/** The noise the defaults remove, in local edge lengths: sqrt(noise^2 - kDetailNoise^2), the
+/** The noise the defaults remove, in local edge lengths: sqrt(noise^2 - tessellationNoise^2), the
 estimate less what a clean tessellation reads as noise (see TrilateralMeshParams); 0 below it. */
 double noiseToRemove(const MeshMeasures& m);
 

@@ -98,9 +98,12 @@ TEST(TrilateralMesh, paper_tuning_keeps_noise_that_noise_aware_removes)
         // Noise-aware: the ranges are twice (the closed form: once) the normal noise that the
         // estimated position noise causes (1.5 times it, in edge lengths), and the distance range
         // as many times that noise.
-        // They follow the noise beyond the tessellation's own, sqrt(nu^2 - 0.04^2).
-        const double nu = pa.distanceNoise / pa.meanEdgeLength, k = s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES ? 2 : 1;
-        const double removed = std::sqrt(nu * nu - 0.04 * 0.04);
+        // The least-squares pipeline follows its estimate across scales as it is; the closed form
+        // follows the noise beyond what its fine estimate reads on a clean tessellation,
+        // sqrt(nu^2 - 0.04^2).
+        const bool leastSquares = s == TRILATERAL_MESH_SOLVER_LEAST_SQUARES;
+        const double nu = pa.distanceNoise / pa.meanEdgeLength, k = leastSquares ? 2 : 1;
+        const double floor = leastSquares ? 0.0 : 0.04, removed = std::sqrt(nu * nu - floor * floor);
         EXPECT_NEAR(nu, 0.3 / meanEdge(noisy), 0.05);
         EXPECT_NEAR(pa.normalNoise, 1.5 * nu, 1e-12);
         EXPECT_NEAR(pa.sigmaNormal, k * 1.5 * removed, 1e-12);

@@ -69,13 +69,10 @@ TEST(TrilateralMeshNoise, parameters_follow_the_noise)
     EXPECT_EQ(pl.solver, (int)TRILATERAL_MESH_SOLVER_LEAST_SQUARES);
     EXPECT_NEAR(pl.distanceNoise / pl.meanEdgeLength, stages::estimateMeshNoise(light.V, light.F), 1e-12);
     EXPECT_NEAR(ph.distanceNoise / ph.meanEdgeLength, stages::estimateMeshNoise(heavy.V, heavy.F), 1e-12);
-    // Ranges in proportion to the noise beyond the tessellation's own (0.04 edge lengths, the
-    // variances subtracting), anchors in inverse proportion to its variance.
-    auto removed = [](const TrilateralMeshParams& p) {
-        const double nu = p.distanceNoise / p.meanEdgeLength;
-        return std::sqrt(nu * nu - 0.04 * 0.04);
-    };
-    ASSERT_GT(pl.distanceNoise / pl.meanEdgeLength, 0.045);
+    // Ranges in proportion to the estimate across scales (a clean tessellation reads 0 there, so
+    // nothing is subtracted), anchors in inverse proportion to its variance.
+    auto removed = [](const TrilateralMeshParams& p) { return p.distanceNoise / p.meanEdgeLength; };
+    ASSERT_GT(removed(pl), 0.02);
     const double ratio = removed(ph) / removed(pl);
     ASSERT_GT(ratio, 5.0);
     EXPECT_NEAR(ph.sigmaNormal / pl.sigmaNormal, ratio, 1e-9 * ratio);
@@ -100,6 +97,19 @@ TEST(TrilateralMeshNoise, parameters_follow_the_noise)
     EXPECT_GE(pl.iterations, 2);
     EXPECT_LE(pl.iterations, ph.iterations);
     EXPECT_EQ(ph.iterations, 6);
+    // Noise below what the fine estimate reads on a clean CAD tessellation (0.04 edge lengths)
+    // still gets smoothed by the default; the closed form, which follows its fine estimate less
+    // that much, leaves it alone.
+    const Mesh faint = addNoise(torus, NOISE_ALONG_NORMALS, 0.025, 6);
+    const TrilateralMeshParams pf = stages::deriveMeshParams(faint.V, faint.F);
+    const double nuf = removed(pf);
+    EXPECT_GT(nuf, 0.015);
+    EXPECT_LT(nuf, 0.035);
+    EXPECT_GE(pf.iterations, 1);
+    EXPECT_NEAR(pf.sigmaNormal, 2 * 1.5 * nuf, 1e-12);
+    const TrilateralMeshParams pfc = stages::deriveMeshParams(faint.V, faint.F, 0, 0.15, TRILATERAL_TUNING_NOISE_AWARE,
+                                                              TRILATERAL_MESH_SOLVER_CLOSED_FORM);
+    EXPECT_EQ(pfc.iterations, 0);
 }
 
 /** The default pipeline on a clean mesh and on its noisy versions (each kind, levels 0.05 and 0.1,

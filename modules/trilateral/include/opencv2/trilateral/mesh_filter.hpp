@@ -63,11 +63,12 @@ beyond the mesh's noise are first moved back onto the surface of their neighbour
 along its normals, \f$\hat\nu\f$ in local edge lengths (stages::estimateMeshNoise, after the
 impulses; distanceNoise is \f$\hat\nu\,\ell\f$), which the surface's own curvature does not enter.
 What a clean tessellation reads as noise (its irregular sampling, detail at the scale of its
-edges: up to 0.036 edge lengths by the fine-scale estimate alone on the clean CAD meshes the
-constants were chosen on; 0 by the estimate across scales) is not removed: the noise the
-parameters follow is \f$\nu = \sqrt{\max(0, \hat\nu^2 - 0.04^2)}\f$, so that
-a clean mesh comes back nearly unchanged. In what follows \f$\hat\nu\f$ stands for that \f$\nu\f$ (but
-in normalNoise and distanceNoise, which report the estimate):
+edges) is not removed, so that a clean mesh comes back nearly unchanged. The least-squares
+pipeline's estimate across scales tells that shape from noise itself (it reads 0 on the clean CAD
+meshes the constants were chosen on), and its parameters follow it as it is. The closed form's
+fine-scale estimate reads up to 0.036 edge lengths on those meshes, so its parameters follow
+\f$\nu = \sqrt{\max(0, \hat\nu^2 - 0.04^2)}\f$. In what follows \f$\hat\nu\f$ stands for the noise
+the parameters follow (but in normalNoise and distanceNoise, which report the estimate):
 - the ranges: \f$\sigma_{s\theta} = R = \sigma_{sN} = c \cdot 1.5\,\hat\nu\f$ and
   \f$\sigma_{sV} = c\,\hat\nu\,\ell\f$, where \f$1.5\,\hat\nu\f$ is the median difference
   of adjacent face normals that noise of deviation \f$\hat\nu\f$ causes on a plane, and c = 2 for
