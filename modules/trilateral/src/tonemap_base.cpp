@@ -437,20 +437,23 @@ struct ColumnTaps
 };
 
 /** The four half-boxes of the pixels of a row (left, right, up, down of the pixel, r + 1 pixels
-deep with the pixel's own row or column, 2r + 1 across), on the guide mirrored at the borders so
-that every box is full. Per box and pixel: the sums of l, l^2, u l and v l, with l the guide less
-the pixel's own value and (u, v) the offset from the pixel. With the box's fixed moments of u and v
-they give the mean squared residual of any plane over the box in a few operations. */
+deep with the pixel's own row or column, 2r + 1 across), and on request the four quadrants (r + 1
+pixels square, the pixel at a corner), on the guide mirrored at the borders so that every box is
+full. Per box and pixel: the sums of l, l^2, u l and v l, with l the guide less the pixel's own
+value and (u, v) the offset from the pixel. With the box's fixed moments of u and v they give the
+mean squared residual of any plane over the box in a few operations. Of the quadrants only the
+one whose pixels vary least is kept per pixel. */
 struct HalfBoxes
 {
     struct Moments
     {
-        float n, ku, kv, kuu, kvv;   // sums of 1, u, v, u^2, v^2 over the box
+        float n, ku, kv, kuu, kvv, kuv;   // sums of 1, u, v, u^2, v^2, u v over the box
     };
-    Moments box[4];
+    Moments box[8];   // left, right, up, down; then the quadrants up-left, up-right, down-left, down-right
     int r, W;
-    std::vector<double> colSum[3], prefix[4], upSum[4], downSum[4];
-    std::vector<float> s0[4], s2[4], su[4], sv[4];
+    std::vector<double> colSum[3], colUp[3], colDown[3], prefix[4], upSum[4], downSum[4];
+    std::vector<float> s0[8], s2[8], su[8], sv[8];
+    std::vector<float> quad0, quad2, quadU, quadV, quadSx, quadSy;   // the sums of each pixel's quadrant, and its side (+-1) along u and v
     std::vector<float> rows;     // the 2r + 1 guide rows around the pixel's, mirrored by r at both ends
     std::vector<int> mirror;     // guide column of each of them
 
@@ -460,31 +463,72 @@ struct HalfBoxes
         const float k1 = (float)((2 * r + 1) * r * (r + 1) / 2);                  // sum of |u| over the depth, x width
         const float k2 = (float)((2 * r + 1) * r * (r + 1) * (2 * r + 1) / 6);    // sum of u^2 over the depth, x width
         const float kw = (float)((r + 1) * r * (r + 1) * (2 * r + 1) / 3);        // sum of v^2 across, x depth
-        box[0] = { n, -k1, 0.f, k2, kw };   // left
-        box[1] = { n, k1, 0.f, k2, kw };    // right
-        box[2] = { n, 0.f, -k1, kw, k2 };   // up
-        box[3] = { n, 0.f, k1, kw, k2 };    // down
+        box[0] = { n, -k1, 0.f, k2, kw, 0.f };   // left
+        box[1] = { n, k1, 0.f, k2, kw, 0.f };    // right
+        box[2] = { n, 0.f, -k1, kw, k2, 0.f };   // up
+        box[3] = { n, 0.f, k1, kw, k2, 0.f };    // down
+        const float nq = (float)((r + 1) * (r + 1));
+        const float q1 = (float)((r + 1) * r * (r + 1) / 2), q2 = (float)((r + 1) * r * (r + 1) * (2 * r + 1) / 6);
+        const float qq = (float)(r * (r + 1) / 2) * (float)(r * (r + 1) / 2);
+        box[4] = { nq, -q1, -q1, q2, q2, qq };   // up-left
+        box[5] = { nq, q1, -q1, q2, q2, -qq };   // up-right
+        box[6] = { nq, -q1, q1, q2, q2, -qq };   // down-left
+        box[7] = { nq, q1, q1, q2, q2, qq };     // down-right
         const size_t P = (size_t)W + 2 * r;
         rows.resize((2 * r + 1) * P);
         mirror.resize(P);
         for (int X = 0; X < (int)P; X++)
             mirror[X] = borderInterpolate(X - r, W, BORDER_REFLECT_101);
         for (int k = 0; k < 3; k++)
-            colSum[k].resize(P);
-        for (int k = 0; k < 4; k++)
         {
-            prefix[k].resize(P + 1);
-            upSum[k].resize(W);
-            downSum[k].resize(W);
+            colSum[k].resize(P);
+            colUp[k].resize(P);
+            colDown[k].resize(P);
+        }
+        for (std::vector<float>* q : { &quad0, &quad2, &quadU, &quadV, &quadSx, &quadSy })
+            q->resize(W);
+        for (int k = 0; k < 8; k++)
+        {
             s0[k].resize(W);
             s2[k].resize(W);
             su[k].resize(W);
             sv[k].resize(W);
         }
+        for (int k = 0; k < 4; k++)
+        {
+            prefix[k].resize(P + 1);
+            upSum[k].resize(W);
+            downSum[k].resize(W);
+        }
     }
 
-    //! The sums for row `y` of `guide`, mirrored at its borders; `L` is the row.
-    void compute(const Mat& guide, int y, const float* L)
+    /** The sums of a column run: from the column sums `col` (of 1 x guide, v x guide, guide^2 over
+    some rows), the left and right runs of r + 1 columns around each pixel, stored as boxes b and b + 1. */
+    void leftRight(const std::vector<double>* col, int b, const float* L)
+    {
+        const int P = W + 2 * r;
+        for (int k = 0; k < 4; k++)
+            prefix[k][0] = 0.0;
+        for (int X = 0; X < P; X++)
+        {
+            prefix[0][X + 1] = prefix[0][X] + col[0][X];
+            prefix[1][X + 1] = prefix[1][X] + (double)X * col[0][X];
+            prefix[2][X + 1] = prefix[2][X] + col[1][X];
+            prefix[3][X + 1] = prefix[3][X] + col[2][X];
+        }
+        for (int side = 0; side < 2; side++)
+            for (int x = 0; x < W; x++)
+            {
+                const int X = x + r, lo = side == 0 ? X - r : X, hi = side == 0 ? X + 1 : X + r + 1;
+                const double S0 = prefix[0][hi] - prefix[0][lo];
+                store(b + side, x, L[x], S0, prefix[1][hi] - prefix[1][lo] - X * S0, prefix[2][hi] - prefix[2][lo],
+                      prefix[3][hi] - prefix[3][lo]);
+            }
+    }
+
+    /** The sums for row `y` of `guide`, mirrored at its borders; `L` is the row. With `quadrants`,
+    also those of the four quadrants (r + 1 pixels square, the pixel at a corner). */
+    void compute(const Mat& guide, int y, const float* L, bool quadrants)
     {
         const int P = W + 2 * r;
         for (int v = -r; v <= r; v++)
@@ -494,9 +538,14 @@ struct HalfBoxes
             for (int X = 0; X < P; X++)
                 p[X] = g[mirror[X]];
         }
-        // Left and right: columns of 2r + 1 rows, then runs of r + 1 columns (prefix sums).
+        // Left and right: columns of 2r + 1 rows, then runs of r + 1 columns (prefix sums); the
+        // quadrants likewise from columns of the r + 1 rows above and below.
         for (int k = 0; k < 3; k++)
+        {
             std::fill(colSum[k].begin(), colSum[k].end(), 0.0);
+            if (quadrants)
+                std::fill(colUp[k].begin(), colUp[k].end(), 0.0);
+        }
         for (int v = -r; v <= r; v++)
         {
             const float* p = &rows[(size_t)(v + r) * P];
@@ -506,24 +555,54 @@ struct HalfBoxes
                 colSum[1][X] += (double)v * p[X];
                 colSum[2][X] += (double)p[X] * p[X];
             }
+            if (quadrants && v <= 0)
+                for (int X = 0; X < P; X++)
+                {
+                    colUp[0][X] += p[X];
+                    colUp[1][X] += (double)v * p[X];
+                    colUp[2][X] += (double)p[X] * p[X];
+                }
         }
-        for (int k = 0; k < 4; k++)
-            prefix[k][0] = 0.0;
-        for (int X = 0; X < P; X++)
+        if (quadrants)
         {
-            prefix[0][X + 1] = prefix[0][X] + colSum[0][X];
-            prefix[1][X + 1] = prefix[1][X] + (double)X * colSum[0][X];
-            prefix[2][X + 1] = prefix[2][X] + colSum[1][X];
-            prefix[3][X + 1] = prefix[3][X] + colSum[2][X];
+            // The rows below: all rows less those above, the pixel's own row (v = 0) in both.
+            const float* p = &rows[(size_t)r * P];
+            for (int X = 0; X < P; X++)
+            {
+                colDown[0][X] = colSum[0][X] - colUp[0][X] + p[X];
+                colDown[1][X] = colSum[1][X] - colUp[1][X];
+                colDown[2][X] = colSum[2][X] - colUp[2][X] + (double)p[X] * p[X];
+            }
         }
-        for (int b = 0; b < 2; b++)
+        leftRight(colSum, 0, L);
+        if (quadrants)
+        {
+            leftRight(colUp, 4, L);
+            leftRight(colDown, 6, L);
+            // The pixel's quadrant: the one whose pixels vary least. Beside a corner it is the one
+            // on the pixel's side of both edges; the others hold part of an edge.
+            const float nq = box[4].n;
             for (int x = 0; x < W; x++)
             {
-                const int X = x + r, lo = b == 0 ? X - r : X, hi = b == 0 ? X + 1 : X + r + 1;
-                const double S0 = prefix[0][hi] - prefix[0][lo];
-                store(b, x, L[x], S0, prefix[1][hi] - prefix[1][lo] - X * S0, prefix[2][hi] - prefix[2][lo],
-                      prefix[3][hi] - prefix[3][lo]);
+                int best = 4;
+                float bestVar = FLT_MAX;
+                for (int k = 4; k < 8; k++)
+                {
+                    const float mean = s0[k][x] / nq, var = s2[k][x] / nq - mean * mean;
+                    if (var < bestVar)
+                    {
+                        bestVar = var;
+                        best = k;
+                    }
+                }
+                quad0[x] = s0[best][x];
+                quad2[x] = s2[best][x];
+                quadU[x] = su[best][x];
+                quadV[x] = sv[best][x];
+                quadSx[x] = box[best].ku > 0.f ? 1.f : -1.f;
+                quadSy[x] = box[best].kv > 0.f ? 1.f : -1.f;
             }
+        }
         // Up and down: rows of 2r + 1 columns (prefix sums), then runs of r + 1 rows.
         for (int k = 0; k < 4; k++)
         {
@@ -601,12 +680,35 @@ struct HalfBoxes
         for (int x = 0; x < n; x++)
             out[x] = std::max(0.f, out[x]) * inv;
     }
+
+    //! As residuals, over the pixel's quadrant (compute with `quadrants`).
+    void quadrantResiduals(const float* d, const float* a, const float* b, float* out, int x0, int n) const
+    {
+        const Moments& m = box[4];   // up-left: the moments of the others differ in the signs of ku, kv and kuv
+        const float inv = 1.f / m.n, q1 = std::abs(m.ku);
+        const float *S0 = quad0.data() + x0, *S2 = quad2.data() + x0, *SU = quadU.data() + x0, *SV = quadV.data() + x0,
+                    *SX = quadSx.data() + x0, *SY = quadSy.data() + x0;
+        if (a)
+            for (int x = 0; x < n; x++)
+            {
+                const float p = -d[x], ax = a[x], bx = b[x], ku = SX[x] * q1, kv = SY[x] * q1, kuv = SX[x] * SY[x] * m.kuv;
+                const float e = S2[x] - 2.f * (p * S0[x] + ax * SU[x] + bx * SV[x]) + m.n * p * p +
+                                (ax * ax + bx * bx) * m.kuu + 2.f * p * (ax * ku + bx * kv) + 2.f * ax * bx * kuv;
+                out[x] = std::max(0.f, e) * inv;
+            }
+        else
+            for (int x = 0; x < n; x++)
+            {
+                const float p = -d[x];
+                out[x] = std::max(0.f, S2[x] - 2.f * p * S0[x] + m.n * p * p) * inv;
+            }
+    }
 };
 
 /** Scratch of one thread of the upsampling for a run of up to kChunk pixels of a row (x0 .. x0 + W - 1):
 per candidate (up to 16 tilted planes, then up to 2 x 16 minority levels) its value, prior weight,
-exponent and half-box residual per pixel, for the planes their squared distance from the smooth
-reference, and whether the pixel is near a bend. A run, not a whole
+exponent, half-box residual and (in runs with a corner) quadrant residual per pixel, for the planes
+their squared distance from the smooth reference, and the bend bits of the pixel's taps. A run, not a whole
 row: the 4 x 48 scratch rows of a wide image outgrow the L2 cache, and a run without a pixel near a
 bend skips the half-box test. */
 struct UpsampleRow
@@ -614,13 +716,15 @@ struct UpsampleRow
     static constexpr int kCandidates = 48;
     static constexpr int kChunk = 128;
     static constexpr int kPlanes = 16;
-    std::vector<float> value, prior, expo, fit, offRef, accW, accP, d, a, b;
+    std::vector<float> value, prior, expo, fit, fitQ, offRef, accW, accP, d, a, b;
     bool active[kCandidates];          // whether any pixel of the run has the candidate (prior > 0)
-    const uchar* nearBend = nullptr;   // of the run's pixels
+    uchar useQ[kChunk];                // whether the pixel's candidates are weighed by the quadrants
+    bool runCorner = false;            // whether a pixel of the run has edges along both axes among its taps
+    const uchar* nearBend = nullptr;   // of the run's pixels: the bendCells bits of their taps, or-ed
     int x0 = 0, W = 0;                 // the run: its first pixel and its length
     UpsampleRow()
         : value(kCandidates * (size_t)kChunk), prior(kCandidates * (size_t)kChunk), expo(kCandidates * (size_t)kChunk),
-          fit(kCandidates * (size_t)kChunk), offRef(kPlanes * (size_t)kChunk), accW(kChunk), accP(kChunk), d(kChunk),
+          fit(kCandidates * (size_t)kChunk), fitQ(kCandidates * (size_t)kChunk), offRef(kPlanes * (size_t)kChunk), accW(kChunk), accP(kChunk), d(kChunk),
           a(kChunk), b(kChunk)
     {}
     float* at(std::vector<float>& v, int c) { return &v[(size_t)c * kChunk]; }
@@ -641,6 +745,7 @@ void tapCandidates(const float* L, const float* ref, const float* B, const Vec2f
     const float* du = &taps.offset[row];
     const float* cw = &taps.weight[row];
     float *pv = r.at(r.value, c), *pp = r.at(r.prior, c), *pe = r.at(r.expo, c), *pf = r.at(r.fit, c);
+    float* pq = r.at(r.fitQ, c);
     float* pr = r.at(r.offRef, c);
     float *av = r.at(r.value, m), *ap = r.at(r.prior, m), *ae = r.at(r.expo, m), *af = r.at(r.fit, m);
     float *bv = r.at(r.value, m + 1), *bp = r.at(r.prior, m + 1), *be = r.at(r.expo, m + 1), *bf = r.at(r.fit, m + 1);
@@ -705,6 +810,12 @@ void tapCandidates(const float* L, const float* ref, const float* B, const Vec2f
     boxes->residuals(r.d.data(), r.a.data(), r.b.data(), pf, r.x0, W);
     for (int x = 0; x < W; x++)
         pf[x] = r.nearBend[x] && pp[x] > 0.f ? pf[x] : FLT_MAX;
+    if (r.runCorner)
+    {
+        boxes->quadrantResiduals(r.d.data(), r.a.data(), r.b.data(), pq, r.x0, W);
+        for (int x = 0; x < W; x++)
+            pq[x] = r.nearBend[x] && pp[x] > 0.f ? pq[x] : FLT_MAX;
+    }
     // Most cells have no minorities: their residuals are computed only where a pixel needs them.
     for (int k = 0; k < 2; k++)
     {
@@ -713,12 +824,15 @@ void tapCandidates(const float* L, const float* ref, const float* B, const Vec2f
         const float* mv = k == 0 ? av : bv;
         const float* mp = k == 0 ? ap : bp;
         float* mf = k == 0 ? af : bf;
+        float* mq = r.at(r.fitQ, m + k);
         bool any = false;
         for (int x = 0; x < W; x++)
             any |= r.nearBend[x] && mp[x] > 0.f;
         if (!any)
         {
             std::fill_n(mf, W, FLT_MAX);
+            if (r.runCorner)
+                std::fill_n(mq, W, FLT_MAX);
             continue;
         }
         for (int x = 0; x < W; x++)
@@ -726,6 +840,12 @@ void tapCandidates(const float* L, const float* ref, const float* B, const Vec2f
         boxes->residuals(r.d.data(), nullptr, nullptr, mf, r.x0, W);
         for (int x = 0; x < W; x++)
             mf[x] = r.nearBend[x] && mp[x] > 0.f ? mf[x] : FLT_MAX;
+        if (r.runCorner)
+        {
+            boxes->quadrantResiduals(r.d.data(), nullptr, nullptr, mq, r.x0, W);
+            for (int x = 0; x < W; x++)
+                mq[x] = r.nearBend[x] && mp[x] > 0.f ? mq[x] : FLT_MAX;
+        }
     }
 }
 
@@ -745,7 +865,7 @@ past the bend, lies within the texture of the pixel's value, but off the referen
 samples on either side of the bend; on a ramp or a plateau the reference is exact and every plane
 that fits it keeps its weight. The cap keeps a plane the pixel's own value clearly chooses (beside a
 step the reference is half-way between the two sides). */
-void weighCandidates(const float* L, float self, float boxN, float noise2, float minorityCap, float refInv,
+void weighCandidates(const float* L, float self, float boxN, float quadN, float noise2, float minorityCap, float refInv,
                      float referenceCap, int planes, int used, UpsampleRow& r)
 {
     const int W = r.W;
@@ -773,8 +893,9 @@ void weighCandidates(const float* L, float self, float boxN, float noise2, float
     }
     float* best = r.accW.data();   // scratch before the sums start
     float* scale = r.accP.data();
+    float* bestQ = r.d.data();
     for (int x = 0; x < W; x++)
-        best[x] = FLT_MAX;
+        best[x] = bestQ[x] = FLT_MAX;
     for (int c = 0; c < used; c++)
     {
         if (!r.active[c])
@@ -782,9 +903,24 @@ void weighCandidates(const float* L, float self, float boxN, float noise2, float
         const float* f = r.at(r.fit, c);
         for (int x = 0; x < W; x++)
             best[x] = std::min(best[x], f[x]);
+        if (r.runCorner)
+        {
+            const float* g = r.at(r.fitQ, c);
+            for (int x = 0; x < W; x++)
+                bestQ[x] = std::min(bestQ[x], g[x]);
+        }
     }
+    // At a corner (edges along both axes among the pixel's taps) every half-box of a pixel near
+    // its tip reaches into one of the two edges: where a quadrant fits a candidate better than
+    // every half-box fits any, the candidates are weighed by the quadrants.
+    uchar* useQ = r.useQ;
     for (int x = 0; x < W; x++)
-        scale[x] = best[x] < FLT_MAX ? -boxN / (2.f * (best[x] + noise2)) : 0.f;
+    {
+        useQ[x] = (r.nearBend[x] & kCorner) == kCorner && bestQ[x] < best[x];
+        if (useQ[x])
+            best[x] = bestQ[x];
+        scale[x] = best[x] < FLT_MAX ? -(useQ[x] ? quadN : boxN) / (2.f * (best[x] + noise2)) : 0.f;
+    }
     // Candidates that no pixel of the run takes part in (most minority slots) are skipped.
     const bool* active = r.active;
     for (int c = 0; c < used; c++)
@@ -792,11 +928,19 @@ void weighCandidates(const float* L, float self, float boxN, float noise2, float
         if (!active[c])
             continue;
         float* e = r.at(r.expo, c);
-        const float* f = r.at(r.fit, c);
+        const float *fh = r.at(r.fit, c), *fq = r.at(r.fitQ, c);
         const float floor = c < planes ? -100.f : -minorityCap;
-        for (int x = 0; x < W; x++)
-            if (f[x] < FLT_MAX)
-                e[x] += std::max(floor, (f[x] - best[x]) * scale[x]);
+        if (r.runCorner)
+            for (int x = 0; x < W; x++)
+            {
+                const float f = useQ[x] ? fq[x] : fh[x];
+                if (f < FLT_MAX)
+                    e[x] += std::max(floor, (f - best[x]) * scale[x]);
+            }
+        else
+            for (int x = 0; x < W; x++)
+                if (fh[x] < FLT_MAX)
+                    e[x] += std::max(floor, (fh[x] - best[x]) * scale[x]);
         hal::exp32f(e, e, W);
     }
     for (int x = 0; x < W; x++)
@@ -830,11 +974,18 @@ Mat bendCells(const Mat& lowBase, const Mat& lowSlopes, double threshold)
         {
             const float b = lowBase.at<float>(i, j);
             const Vec2f g = lowSlopes.at<Vec2f>(i, j);
-            bool bend = (j > 0 && std::abs(b - g[0] - lowBase.at<float>(i, j - 1)) > threshold) ||
-                        (j + 1 < w && std::abs(b + g[0] - lowBase.at<float>(i, j + 1)) > threshold) ||
-                        (i > 0 && std::abs(b - g[1] - lowBase.at<float>(i - 1, j)) > threshold) ||
-                        (i + 1 < h && std::abs(b + g[1] - lowBase.at<float>(i + 1, j)) > threshold);
-            bends.at<uchar>(i, j) = bend;
+            float missX = 0.f, missY = 0.f;
+            if (j > 0)
+                missX = std::max(missX, std::abs(b - g[0] - lowBase.at<float>(i, j - 1)));
+            if (j + 1 < w)
+                missX = std::max(missX, std::abs(b + g[0] - lowBase.at<float>(i, j + 1)));
+            if (i > 0)
+                missY = std::max(missY, std::abs(b - g[1] - lowBase.at<float>(i - 1, j)));
+            if (i + 1 < h)
+                missY = std::max(missY, std::abs(b + g[1] - lowBase.at<float>(i + 1, j)));
+            const double strong = kEdgeBendFactor * threshold;
+            bends.at<uchar>(i, j) = (uchar)((missX > threshold ? kBendAlongX : 0) | (missY > threshold ? kBendAlongY : 0) |
+                                            (missX > strong ? kEdgeAlongX : 0) | (missY > strong ? kEdgeAlongY : 0));
         }
     return bends;
 }
@@ -858,7 +1009,9 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
     const float noise2 = (float)(boxNoise * boxNoise);
     CV_Assert(referenceRange > 0);
     const float refInv = (float)(1.0 / (2.0 * referenceRange * referenceRange));
-    // Rows are independent: the result does not depend on the number of threads.
+    // Rows are independent: the result does not depend on the number of threads. Stripes of several
+    // rows, so that the scratch of a stripe is allocated (and zeroed) once for all of them.
+    const int kUpsampleRowsPerStripe = 8;
     parallel_for_(Range(0, H), [&](const Range& rows) {
         UpsampleRow r;
         HalfBoxes boxes(radius, W);
@@ -900,15 +1053,18 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
                     }
                     if (wv[a] != 0.f)
                         for (int x = 0; x < W; x++)
-                            if (bendRow[idx[x]] && cw[x] > 0.f)
-                                nearBend[x] = 1;
+                            if (cw[x] > 0.f)
+                                nearBend[x] |= bendRow[idx[x]];
                 }
             }
-            bool anyBend = false;
-            for (int x = 0; x < W && !anyBend; x++)
-                anyBend = nearBend[x] != 0;
+            bool anyBend = false, anyCorner = false;
+            for (int x = 0; x < W; x++)
+            {
+                anyBend |= nearBend[x] != 0;
+                anyCorner |= (nearBend[x] & kCorner) == kCorner;
+            }
             if (anyBend)
-                boxes.compute(guide, y, L);
+                boxes.compute(guide, y, L, anyCorner);
             for (int x = 0; x < W; x++)
                 refRow[x] = refW[x] > 0.f ? refRow[x] / refW[x] : L[x];
             float* out = base.ptr<float>(y);
@@ -918,8 +1074,12 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
                 r.W = std::min(UpsampleRow::kChunk, W - x0);
                 r.nearBend = &nearBend[x0];
                 bool runBend = false;
-                for (int x = 0; x < r.W && anyBend && !runBend; x++)
-                    runBend = r.nearBend[x] != 0;
+                r.runCorner = false;
+                for (int x = 0; x < r.W && anyBend; x++)
+                {
+                    runBend |= r.nearBend[x] != 0;
+                    r.runCorner |= (r.nearBend[x] & kCorner) == kCorner;
+                }
                 int c = 0;
                 for (int a = 0; a < 4; a++)
                 {
@@ -932,13 +1092,13 @@ void upsampleTiltedPlanes(const Mat& lowBase, const Mat& lowSlopes, const Mat& l
                                       lowMinority.ptr<Vec4f>(i), taps, b, wv[a], dv, negInv, 1.f / factor,
                                       runBend ? &boxes : nullptr, c, taps4 + 2 * c, r);
                 }
-                weighCandidates(L + x0, self, boxes.box[0].n, noise2, (float)kMinorityBoxCap, refInv,
+                weighCandidates(L + x0, self, boxes.box[0].n, boxes.box[4].n, noise2, (float)kMinorityBoxCap, refInv,
                                 (float)kUpsampleReferenceCap, c, 3 * c, r);
                 for (int x = 0; x < r.W; x++)
                     out[x0 + x] = r.accP[x] / r.accW[x];
             }
         }
-    });
+    }, (H + kUpsampleRowsPerStripe - 1) / kUpsampleRowsPerStripe);
 }
 
 int reductionFactorFor(double sigmaSpace)

@@ -30,6 +30,11 @@ constexpr double kBendThreshold = 0.4;
 constexpr double kUpsampleBoxNoise = 0.01;
 //! Near a bend: the half-box test lowers a minority level's weight by at most exp(-kMinorityBoxCap).
 constexpr double kMinorityBoxCap = 2.0;
+//! bendCells: the bits of a cell whose plane misses a neighbour along x, along y by more than the
+//! threshold, and by more than kEdgeBendFactor times it (an edge, not texture the reduction left).
+constexpr uchar kBendAlongX = 1, kBendAlongY = 2, kEdgeAlongX = 4, kEdgeAlongY = 8, kCorner = kEdgeAlongX | kEdgeAlongY;
+//! A bend whose miss exceeds this many times the bend threshold is an edge (bendCells).
+constexpr double kEdgeBendFactor = 3.0;
 //! Away from bends: the Gaussian of a plane's distance from the smooth reference (upsampleTiltedPlanes),
 //! in units of the upsampling's range Gaussian.
 constexpr double kUpsampleReferenceFactor = 0.25;
@@ -104,7 +109,9 @@ Mat planeSlopes(const Mat& lowBase, const Mat& gtheta, const Mat& cellSlope, int
 
 /** The cells at a bend of the illumination: those whose tilted plane misses the base of one of its
 four neighbours by more than `threshold`. On a ramp or a plateau every plane predicts its
-neighbours; texture left in the base changes them far less than sigma_s. CV_8UC1, 1 at a bend. */
+neighbours; texture left in the base changes them far less than sigma_s. CV_8UC1: kBendAlongX where
+the plane misses a neighbour along x, plus kBendAlongY where it misses one along y, plus kEdgeAlongX
+and kEdgeAlongY where it misses it by more than kEdgeBendFactor `threshold`; 0 elsewhere. */
 Mat bendCells(const Mat& lowBase, const Mat& lowSlopes, double threshold);
 
 /** Brings a reduced-resolution trilateral result back to the size of `guide`: every reduced
@@ -116,8 +123,12 @@ their own shares, so that a structure narrower than a cell, or the narrow side o
 it, has samples of its own level. At the pixels that have a bend cell among their taps, each
 candidate is also weighed by how well it fits the pixels of the best of the pixel's four half-boxes
 (left, right, up, down; one cell deep), against the best-fitting candidate: beside a bend the plane
-of the cell across it passes close to the pixel but fits neither side's pixels. At the other pixels
-each plane is also weighed by a Gaussian (`referenceRange`, relative to the pixel's nearest plane,
+of the cell across it passes close to the pixel but fits neither side's pixels. At the pixels that
+have edges along both axes among their taps (bendCells' kCorner), the pixel's quadrant (of the four
+squares one cell deep with the pixel at a corner, the one whose pixels vary least) is tried too, and
+where some candidate fits it better than any fits a half-box, it replaces the half-boxes: at the tip
+of a corner every half-box reaches into one of the two edges. At the pixels with no bend cell
+among their taps each plane is also weighed by a Gaussian (`referenceRange`, relative to the pixel's nearest plane,
 the factor at least exp(-kUpsampleReferenceCap)) of its distance from a smooth reference, the cubic
 B-spline approximation of the samples' values at the pixel: exact on ramps and plateaus, it tells
 beside a gentle bend (below the bend test's threshold) the plane of a cell across the bend, which

@@ -178,9 +178,9 @@ double rmsError(const Scene& s, const Mat& base)
 // The largest difference, 0.061, is at the last pixel of the 5-decade ramp 12 px wide (at 512).
 const double kAgreementRms = 0.01, kAgreementColumn = 0.09;
 const double kContrasts[] = { 1.6094379, 4.0, 4.6051702 };   // ln 5, the default, ln 100
-// The corner's halo bound against the bilateral base's: the bar of 0.25 is met by the corners 96 px
-// wide and by the 24-px corner at 256 px (0.11 to 0.15), not by the 24-px corner at 512 px (0.52).
-const double kCornerBound = 0.7;
+// The corner's halo bound against the bilateral base's: the bar of 0.25, met by every corner (0.10
+// to 0.22; the 24-px corner at 512 px was at 0.52 before the quadrant boxes of the upsampling).
+const double kCornerBound = 0.25;
 
 // The bar asked for is halo <= max(0.25 x bilateral, 0.005) on every ramp and ridge. It is met by
 // the ramps, ridges and valleys 24 px wide (0.05 to 0.12 of the bilateral base's bands), the

@@ -117,7 +117,12 @@ box, by \f$\exp(-n\,(e - e_0) / 2(e_0 + (0.01\,\sigma_s)^2))\f$, a likelihood ra
 candidate's residual standing for the texture. The plane of the pixel's own side fits the box on
 that side; the plane over the bend fits none. For the minority levels the factor is at least
 \f$e^{-2}\f$, so that a structure narrower than a half-box, which no candidate fits over a box,
-keeps its own level. Away from bends each plane is instead further weighted by
+keeps its own level. At a corner every half-box of a pixel near its tip reaches into one of the two
+edges, so where the pixel has among its samples cells whose planes miss a neighbour by more than
+three times that threshold along x and along y, the pixel's quadrant (the square one cell deep and
+a pixel wide whose pixels vary least, the pixel at one corner) is tried too: where a candidate fits
+it better than any candidate fits a half-box, the quadrant takes the half-boxes' place in the
+factor above. Away from bends each plane is instead further weighted by
 \f$\exp(-\min(2, (r - r_0) / 2\sigma_r^2))\f$, with \f$r\f$ its squared distance at the pixel from
 the cubic B-spline approximation of the samples' values (the same 4 x 4 weights, without the tilts),
 \f$r_0\f$ the smallest over the pixel's planes and \f$\sigma_r = 0.25 \cdot 0.35\,\sigma_s\f$: that
@@ -138,8 +143,9 @@ of 2 or 3 decades 0.14 to 0.21, 6-px ramps and ridges under 0.5%; but a very gen
 over 55 samples) leaves 0.6 to 0.8 times them, where a
 full-resolution filter leaves none; and how well a ramp narrower than a few cells is followed
 depends on where it falls in the cells (one position of seven of a 5-decade ramp over 24 px at
-1 MP: 0.56 times). The half-box test near bends and the reference weight away from them are this
-module's as well.
+1 MP: 0.56 times). The half-box and quadrant tests near bends and the reference weight away from
+them are this module's as well. Corners of 3 decades leave 0.10 to 0.22 times the bilateral base's
+bands.
 
 **Input.** CV_32FC3 linear BGR as for the other cv::Tonemap classes; CV_32FC1 (luminance only)
 and CV_32FC4 (BGRA, alpha ignored) are accepted too. The output is CV_32FC3 in [0, 1] (three
