@@ -930,17 +930,12 @@ void weighCandidates(const float* L, float self, float boxN, float quadN, float 
         float* e = r.at(r.expo, c);
         const float *fh = r.at(r.fit, c), *fq = r.at(r.fitQ, c);
         const float floor = c < planes ? -100.f : -minorityCap;
-        if (r.runCorner)
-            for (int x = 0; x < W; x++)
-            {
-                const float f = useQ[x] ? fq[x] : fh[x];
-                if (f < FLT_MAX)
-                    e[x] += std::max(floor, (f - best[x]) * scale[x]);
-            }
-        else
-            for (int x = 0; x < W; x++)
-                if (fh[x] < FLT_MAX)
-                    e[x] += std::max(floor, (fh[x] - best[x]) * scale[x]);
+        for (int x = 0; x < W; x++)
+        {
+            const float f = useQ[x] ? fq[x] : fh[x];
+            if (f < FLT_MAX)
+                e[x] += std::max(floor, (f - best[x]) * scale[x]);
+        }
         hal::exp32f(e, e, W);
     }
     for (int x = 0; x < W; x++)
