@@ -125,6 +125,23 @@ int run(int argc, char** argv)
 
     if (!regions.empty() && tile > 0)
         throw sample::UsageError("--regions needs the untiled filter (the tiled mode keeps no region map)");
+    // --bench compares with cv::bilateralFilter, which takes 8U or 32F with 1 or 3 channels: on such
+    // a copy. Its peak memory is measured first, on the process's first call: later calls reuse
+    // the buffers that the module keeps between calls (OPENCV_TRILATERAL_BUFFERPOOL_LIMIT).
+    cv::Mat b = src, out;
+    double extra = -1;
+    if (bench)
+    {
+        if (b.channels() == 4)
+            cv::cvtColor(b, b, cv::COLOR_BGRA2BGR);
+        else if (b.channels() == 2)
+            cv::extractChannel(b, b, 0);
+        if (b.depth() != CV_8U && b.depth() != CV_32F)
+            b.convertTo(b, CV_32F);
+        out.create(b.size(), b.type());   // an output that already exists (see peakExtraBytes)
+        out.setTo(cv::Scalar::all(0));
+        extra = peakExtraBytes([&] { cv::trilateral::trilateralFilter(b, out, sigma, beta, tuning, fast, tile); });
+    }
     cv::Ptr<cv::trilateral::TrilateralFilter> filter = cv::trilateral::createTrilateralFilter(sigma, beta, tuning);
     filter->setFast(fast);
     filter->setTileSize(tile);
@@ -158,22 +175,10 @@ int run(int argc, char** argv)
 
     if (bench)
     {
-        // cv::bilateralFilter takes 8U or 32F with 1 or 3 channels: compare on such a copy.
-        cv::Mat b = src;
-        if (b.channels() == 4)
-            cv::cvtColor(b, b, cv::COLOR_BGRA2BGR);
-        else if (b.channels() == 2)
-            cv::extractChannel(b, b, 0);
-        if (b.depth() != CV_8U && b.depth() != CV_32F)
-            b.convertTo(b, CV_32F);
         const int d = 2 * (int)std::ceil(3 * sigma) + 1;
         double minV, maxV;
         cv::minMaxLoc(b.reshape(1), &minV, &maxV);
         const double sigmaColor = b.depth() == CV_8U ? 30.0 : 0.1 * (maxV - minV);
-        // Peak memory, into an output that already exists (see peakExtraBytes).
-        cv::Mat out(b.size(), b.type(), cv::Scalar::all(0));
-        const double extra = peakExtraBytes([&] {
-            cv::trilateral::trilateralFilter(b, out, sigma, beta, tuning, fast, tile); });
         const double tTri = sample::medianTimeMs([&] {
             cv::trilateral::trilateralFilter(b, out, sigma, beta, tuning, fast, tile); }, repeat);
         const double tBil = sample::medianTimeMs([&] { cv::bilateralFilter(b, out, d, sigmaColor, sigma); }, repeat);
@@ -183,7 +188,7 @@ int run(int argc, char** argv)
                   << "  bilateralFilter(d=" << d << ", sigmaSpace=" << sigma << ")  " << tBil << " ms\n"
                   << "  ratio trilateral / bilateral  " << tTri / tBil << "\n";
         if (extra >= 0)
-            std::cout << "  peak memory of trilateralFilter beyond input and output  "
+            std::cout << "  peak memory of the first trilateralFilter call beyond input and output  "
                       << extra / (double)b.total() << " bytes per pixel\n";
     }
     return 0;

@@ -297,14 +297,15 @@ void boxMoments(const Layout& L, const Field<WT>& grad, const Field<WT>& valid, 
             F.data[(size_t)(K + 1) * n + i] = m;
         }
     });
-    AutoBuffer<WT> tmp(n);
+    Field<WT> tmp;
+    tmp.create(1, n);
     for (int k = 0; k < K + 2; k++)
     {
         WT* plane = F.plane(k);
         for (int a = 0; a < L.ndims; a++)
         {
-            boxAlongAxis(L, a, box / 2, plane, tmp.data());
-            std::copy(tmp.data(), tmp.data() + n, plane);
+            boxAlongAxis(L, a, box / 2, plane, tmp.data);
+            std::copy(tmp.data, tmp.data + n, plane);
         }
     }
     double volume = 1;

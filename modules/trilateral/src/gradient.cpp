@@ -87,8 +87,9 @@ void gradientAverageRange(const Layout& L, const Field<WT>& grad, int channels, 
     // Prefix sums of the magnitude (and of the valid count) along every line, continued from the
     // box before along the innermost axis: the same recurrence over the same samples as for the
     // whole line, so a tile's sums are bit for bit those of the untiled signal.
-    AutoBuffer<double> prefix(lines * (W + 1));
-    AutoBuffer<int> count(v ? lines * (W + 1) : 1);
+    Mat prefixMat = scratchMat(lines * (W + 1), CV_64F), countMat = scratchMat(v ? lines * (W + 1) : 1, CV_32S);
+    double* prefix = prefixMat.ptr<double>();
+    int* count = countMat.ptr<int>();
     parallel_for_(Range(0, (int)lines), [&](const Range& range) {
         for (int line = range.start; line < range.end; line++)
         {

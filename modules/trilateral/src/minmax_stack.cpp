@@ -195,9 +195,10 @@ void minMaxLevelField(const Layout& L, const Field<WT>& field, const Field<WT>& 
     // Squares beyond the signal's reach all cover the whole signal: exact, and bounded work.
     windowRadius = std::min(windowRadius, L.maxReach());
     level = std::min(level, stages::stackTopLevel(windowRadius));
-    AutoBuffer<WT> buffers(4 * n);
+    Field<WT> buffers;
+    buffers.create(4, n);
     for (int k = 0; k < field.components; k++)
-        buildStack<WT>(L, field.plane(k), valid.empty() ? nullptr : valid.data, level, windowRadius, buffers.data(),
+        buildStack<WT>(L, field.plane(k), valid.empty() ? nullptr : valid.data, level, windowRadius, buffers.data,
                        [&](int l, size_t line, const WT* a, const WT* b) {
                            if (l == level)
                            {
@@ -218,11 +219,12 @@ void testLevels(const Layout& L, const Field<WT>& gtheta, const WT* v, WT R, int
                 std::vector<uchar>& best)
 {
     const int W = L.width();
-    AutoBuffer<WT> buffers(4 * L.total);
+    Field<WT> buffers;
+    buffers.create(4, L.total);
     for (int k = 0; k < gtheta.components; k++)
     {
         const WT* G = gtheta.plane(k);
-        buildStack<WT>(L, G, v, top, windowRadius, buffers.data(), [&](int level, size_t line, const WT* mn, const WT* mx) {
+        buildStack<WT>(L, G, v, top, windowRadius, buffers.data, [&](int level, size_t line, const WT* mn, const WT* mx) {
             if (level == 0)
                 return true;
             uchar* b = best.data() + line * W;

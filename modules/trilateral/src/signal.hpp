@@ -6,6 +6,7 @@
 #define OPENCV_TRILATERAL_SIGNAL_HPP
 
 #include "opencv2/core.hpp"
+#include "scratch_pool.hpp"
 #include <vector>
 
 namespace cv {
@@ -52,6 +53,7 @@ struct Field
     {
         components = K;
         total = n;
+        storage.allocator = scratchAllocator();   // reused by the next call (scratch_pool.hpp)
         storage.create(1, (int)std::max<size_t>(1, (size_t)K * n), DataType<WT>::type);
         data = storage.ptr<WT>();
     }

@@ -83,6 +83,12 @@ has, as cv::checkHardwareSupport says (so OPENCV_CPU_DISABLE and cv::setUseOptim
 CV_EXPORTS std::string kernelPathsCompiled();
 CV_EXPORTS std::string kernelPathInUse();
 
+/** The scratch pool (scratch_pool.hpp): bytes its free blocks hold now, its limit, and a new limit
+(free blocks beyond it are freed at once). */
+CV_EXPORTS size_t scratchPoolHeldBytes();
+CV_EXPORTS size_t scratchPoolLimit();
+CV_EXPORTS void setScratchPoolLimit(size_t bytes);
+
 }}} // namespace cv::trilateral::stages
 
 #endif

@@ -10,9 +10,6 @@
 
 #include <cstdio>
 #include <fstream>
-#if defined(__linux__)
-#include <unistd.h>
-#endif
 
 namespace opencv_test { namespace {
 
@@ -222,14 +219,10 @@ std::vector<std::string> splitList(const std::string& s)
 
 TEST(Trilateral_KernelPaths, agree)
 {
-#if defined(__linux__)
-    char exe[4096];
-    const ssize_t len = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
-    ASSERT_GT(len, 0);
-    exe[len] = 0;
-#else
-    GTEST_SKIP() << "runs the test binary again, which it finds through /proc/self/exe (Linux only)";
-#endif
+    const std::string self = selfExecutable();
+    if (self.empty())
+        GTEST_SKIP() << "runs the test binary again, which it finds through /proc/self/exe (Linux only)";
+    const char* exe = self.c_str();
     const std::vector<std::string> compiled = splitList(stages::kernelPathsCompiled());
     ASSERT_FALSE(compiled.empty());
     ASSERT_EQ(compiled.back(), "BASELINE");

@@ -18,6 +18,9 @@
 #include <cstdlib>
 #include <sstream>
 #include <string>
+#if defined(__linux__)
+#include <unistd.h>
+#endif
 
 #ifndef GTEST_SKIP
 // OpenCV 4.6 bundles a GoogleTest without GTEST_SKIP; its test macros skip a test that throws
@@ -59,6 +62,19 @@ inline std::string sharedDataDir()
     if (!dir.empty() && !cv::utils::fs::exists(dir + "/data"))
         dir.clear();
     return dir;
+}
+
+//! The running test binary's path, for tests that run it again in a child process; empty where it
+//! cannot be found (it is read from /proc/self/exe, Linux only).
+inline std::string selfExecutable()
+{
+#if defined(__linux__)
+    char exe[4096];
+    const ssize_t len = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
+    if (len > 0)
+        return std::string(exe, (size_t)len);
+#endif
+    return std::string();
 }
 } // namespace opencv_test
 
