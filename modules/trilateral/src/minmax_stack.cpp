@@ -211,6 +211,57 @@ void minMaxLevelField(const Layout& L, const Field<WT>& field, const Field<WT>& 
 
 namespace {
 
+/** Eq. 10 at one level along one line, per component, with "<=": a sample that passed level - 1
+(b >= level) and whose square at this level holds a value beyond g +- R drops to level - 1. Says
+whether any sample passed. */
+template<typename WT>
+inline bool testLevelLineScalar(const WT* g, const WT* mn, const WT* mx, WT R, uchar level, uchar* b, int x, int W)
+{
+    bool any = false;
+    for (; x < W; x++)
+    {
+        const bool tested = b[x] >= level;
+        const bool fail = mx[x] > g[x] + R || mn[x] < g[x] - R;
+        b[x] = tested && fail ? (uchar)(level - 1) : b[x];
+        any |= tested && !fail;
+    }
+    return any;
+}
+
+inline bool testLevelLine(const double* g, const double* mn, const double* mx, double R, uchar level, uchar* b, int W)
+{
+    return testLevelLineScalar(g, mn, mx, R, level, b, 0, W);
+}
+
+inline bool testLevelLine(const float* g, const float* mn, const float* mx, float R, uchar level, uchar* b, int W)
+{
+    int x = 0;
+    bool any = false;
+#if CV_SIMD
+    // One vector of flags against four of values; the comparisons are those of the scalar loop.
+    enum { N8 = v_uint8::nlanes, N = v_float32::nlanes };
+    const v_float32 vR = vx_setall_f32(R);
+    const v_uint8 vLevel = vx_setall_u8(level), vDrop = vx_setall_u8((uchar)(level - 1));
+    v_uint8 passed = vx_setzero_u8();
+    for (; x + N8 <= W; x += N8)
+    {
+        v_int32 f[4];
+        for (int j = 0; j < 4; j++)
+        {
+            const v_float32 gj = vx_load(g + x + j * N);
+            f[j] = v_reinterpret_as_s32((vx_load(mx + x + j * N) > gj + vR) | (vx_load(mn + x + j * N) < gj - vR));
+        }
+        const v_uint8 fail = v_reinterpret_as_u8(v_pack(v_pack(f[0], f[1]), v_pack(f[2], f[3])));
+        const v_uint8 vb = vx_load(b + x);
+        const v_uint8 tested = vb >= vLevel;
+        v_store(b + x, v_select(tested & fail, vDrop, vb));
+        passed = passed | (tested & ~fail);
+    }
+    any = v_check_any(passed);
+#endif
+    return testLevelLineScalar(g, mn, mx, R, level, b, x, W) || any;
+}
+
 /** Eq. 10 level by level: best[i] ends as the highest level whose min-max test sample i passes in
 every component (at most top). The stack's four buffers live only here, so that they are gone
 before the caller makes its radius field. */
@@ -227,19 +278,8 @@ void testLevels(const Layout& L, const Field<WT>& gtheta, const WT* v, WT R, int
         buildStack<WT>(L, G, v, top, windowRadius, buffers.data, [&](int level, size_t line, const WT* mn, const WT* mx) {
             if (level == 0)
                 return true;
-            uchar* b = best.data() + line * W;
-            const WT* g = G + line * W;
-            bool any = false;
-            for (int x = 0; x < W; x++)
-            {
-                // Eq. 10 with "<=", per component; only samples that passed level - 1 are tested.
-                const bool tested = b[x] >= level;
-                const bool fail = mx[x] > g[x] + R || mn[x] < g[x] - R;
-                b[x] = tested && fail ? (uchar)(level - 1) : b[x];
-                any |= tested && !fail;
-            }
             // When no sample passed this level, none can pass a higher one.
-            return any;
+            return testLevelLine(G + line * W, mn, mx, R, (uchar)level, best.data() + line * W, W);
         });
     }
 }
