@@ -24,6 +24,9 @@
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#endif
 
 namespace {
 
@@ -57,6 +60,17 @@ double peakExtraBytes(const std::function<void()>& f)
     f();
     return -1.0;
 #endif
+}
+
+//! Page faults (minor: no disk read) of the process so far; -1 where getrusage() is missing.
+long minorPageFaults()
+{
+#if defined(__unix__) || defined(__APPLE__)
+    struct rusage u;
+    if (getrusage(RUSAGE_SELF, &u) == 0)
+        return u.ru_minflt;
+#endif
+    return -1;
 }
 
 const char* keys =
@@ -179,14 +193,18 @@ int run(int argc, char** argv)
         double minV, maxV;
         cv::minMaxLoc(b.reshape(1), &minV, &maxV);
         const double sigmaColor = b.depth() == CV_8U ? 30.0 : 0.1 * (maxV - minV);
+        const long faults0 = minorPageFaults();
         const double tTri = sample::medianTimeMs([&] {
             cv::trilateral::trilateralFilter(b, out, sigma, beta, tuning, fast, tile); }, repeat);
+        const long faults1 = minorPageFaults();
         const double tBil = sample::medianTimeMs([&] { cv::bilateralFilter(b, out, d, sigmaColor, sigma); }, repeat);
         std::cout << "bench (" << cv::typeToString(b.type()) << ", " << cv::getNumThreads() << " threads, median of "
                   << repeat << "):\n"
                   << "  trilateralFilter(sigma=" << sigma << (fast ? ", fast" : "") << ")            " << tTri << " ms\n"
                   << "  bilateralFilter(d=" << d << ", sigmaSpace=" << sigma << ")  " << tBil << " ms\n"
                   << "  ratio trilateral / bilateral  " << tTri / tBil << "\n";
+        if (faults0 >= 0 && faults1 >= 0)
+            std::cout << "  page faults per timed trilateralFilter call  " << (double)(faults1 - faults0) / repeat << "\n";
         if (extra >= 0)
             std::cout << "  peak memory of the first trilateralFilter call beyond input and output  "
                       << extra / (double)b.total() << " bytes per pixel\n";

@@ -23,8 +23,8 @@ size_t limitFromEnvironment()
 {
     const size_t fallback = (size_t)128 << 20;
     const char* s = std::getenv("OPENCV_TRILATERAL_BUFFERPOOL_LIMIT");
-    if (!s)
-        return fallback;
+    if (!s || !*s)
+        return fallback;   // unset, or set to nothing
     char* end = nullptr;
     const unsigned long long v = std::strtoull(s, &end, 10);
     if (!(*s >= '0' && *s <= '9') || *end != '\0')

@@ -78,7 +78,7 @@ TEST(Trilateral_ScratchPool, bad_limit_variable_is_an_error)
     const std::string self = selfExecutable();
     if (self.empty())
         GTEST_SKIP() << "runs the test binary again, which it finds through /proc/self/exe (Linux only)";
-    for (const char* value : { "lots", "64MB", "-5", "12 ", "" })
+    for (const char* value : { "lots", "64MB", "-5", "12 " })
     {
         const std::string cmd = cv::format("OPENCV_TRILATERAL_BUFFERPOOL_LIMIT='%s' '%s' "
                                            "--gtest_filter=Trilateral_ScratchPool.DISABLED_child_filters_an_image "
