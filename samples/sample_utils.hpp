@@ -28,6 +28,9 @@
 #include <string>
 #include <sys/stat.h>
 #include <vector>
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#endif
 
 namespace sample {
 
@@ -349,6 +352,17 @@ inline void checkWritable(const std::string& path, const std::string& what = "ou
 }
 
 //! Median wall-clock time of `repeat` runs of f, in milliseconds.
+//! Page faults (minor: no disk read) of the process so far; -1 where getrusage() is missing.
+inline long minorPageFaults()
+{
+#if defined(__unix__) || defined(__APPLE__)
+    struct rusage u;
+    if (getrusage(RUSAGE_SELF, &u) == 0)
+        return u.ru_minflt;
+#endif
+    return -1;
+}
+
 template<typename F>
 double medianTimeMs(F f, int repeat)
 {

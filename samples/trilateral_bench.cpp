@@ -4,7 +4,8 @@
 
 // Benchmarks of the trilateral filter, each a ratio measured in this one process (the machine's
 // load cancels out): the fast mode's accuracy and speed-up on an image's log luminance, time per
-// pixel against image size and threads, peak extra memory, time against sigma beside
+// pixel against image size and threads, peak extra memory (and the page faults of later calls),
+// time against sigma beside
 // cv::bilateralFilter, and the OpenCL path against the CPU path.
 //
 //   trilateral_bench accuracy IMAGE [--sigma=8] [--repeat=3]
@@ -277,12 +278,22 @@ int memory(const sample::ArgParser& parser)
     const double ms = (cv::getTickCount() - t0) * 1000.0 / cv::getTickFrequency();
     const long peak = statusKb("VmHWM");
     const double extra = (double)(peak - before) * 1024.0;
+    // Three more calls on the same image: their page faults show whether they got their buffers
+    // back (the module's buffer pool, OPENCV_TRILATERAL_BUFFERPOOL_LIMIT) or fresh from the system.
+    std::string later;
+    for (int k = 0; k < 3; k++)
+    {
+        const long f0 = sample::minorPageFaults();
+        cv::trilateral::trilateralFilter(src, dst, sigma, 0.15, cv::trilateral::TRILATERAL_TUNING_NOISE_AWARE, fast, tile);
+        later += (k ? "," : "") + std::to_string(f0 < 0 ? -1 : sample::minorPageFaults() - f0);
+    }
     std::cout << std::fixed << std::setprecision(1) << "size=" << size.width << "x" << size.height
               << " megapixels=" << size.area() / 1e6 << " type=" << cv::typeToString(src.type())
               << " sigma=" << sigma << " tile=" << tile << " fast=" << fast
               << " input_MiB=" << src.total() * src.elemSize() / 1048576.0
               << " extra_peak_MiB=" << extra / 1048576.0
-              << " bytes_per_pixel=" << extra / size.area() << " ms=" << ms << "\n";
+              << " bytes_per_pixel=" << extra / size.area() << " ms=" << ms
+              << " page_faults_of_calls_2_3_4=" << later << "\n";
     return 0;
 }
 

@@ -24,9 +24,6 @@
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
-#if defined(__unix__) || defined(__APPLE__)
-#include <sys/resource.h>
-#endif
 
 namespace {
 
@@ -60,17 +57,6 @@ double peakExtraBytes(const std::function<void()>& f)
     f();
     return -1.0;
 #endif
-}
-
-//! Page faults (minor: no disk read) of the process so far; -1 where getrusage() is missing.
-long minorPageFaults()
-{
-#if defined(__unix__) || defined(__APPLE__)
-    struct rusage u;
-    if (getrusage(RUSAGE_SELF, &u) == 0)
-        return u.ru_minflt;
-#endif
-    return -1;
 }
 
 const char* keys =
@@ -193,10 +179,10 @@ int run(int argc, char** argv)
         double minV, maxV;
         cv::minMaxLoc(b.reshape(1), &minV, &maxV);
         const double sigmaColor = b.depth() == CV_8U ? 30.0 : 0.1 * (maxV - minV);
-        const long faults0 = minorPageFaults();
+        const long faults0 = sample::minorPageFaults();
         const double tTri = sample::medianTimeMs([&] {
             cv::trilateral::trilateralFilter(b, out, sigma, beta, tuning, fast, tile); }, repeat);
-        const long faults1 = minorPageFaults();
+        const long faults1 = sample::minorPageFaults();
         const double tBil = sample::medianTimeMs([&] { cv::bilateralFilter(b, out, d, sigmaColor, sigma); }, repeat);
         std::cout << "bench (" << cv::typeToString(b.type()) << ", " << cv::getNumThreads() << " threads, median of "
                   << repeat << "):\n"
