@@ -5,8 +5,7 @@
 // Benchmarks of the trilateral filter, each a ratio measured in this one process (the machine's
 // load cancels out): the fast mode's accuracy and speed-up on an image's log luminance, time per
 // pixel against image size and threads, peak extra memory (and the page faults of later calls),
-// time against sigma beside
-// cv::bilateralFilter, and the OpenCL path against the CPU path.
+// time against sigma beside cv::bilateralFilter, and the OpenCL path against the CPU path.
 //
 //   trilateral_bench accuracy IMAGE [--sigma=8] [--repeat=3]
 //   trilateral_bench scaling [--sigma=4] [--sizes=0.3,1,2,4,8,16] [--repeat=3]
