@@ -150,10 +150,13 @@ the method and its error.
 every spatial axis, so that the extra memory is bounded by the tile size (plus the halo) instead
 of the signal size; the result is identical to the untiled one. See TrilateralFilter::setTileSize.
 
-**Memory.** Untiled, the extra memory peaks at about 25 bytes per sample for one CV_32F channel
-of an image and 60 for three (the planar signal, the gradient, \f$G_\theta\f$ and two levels of
+**Memory.** Untiled, the extra memory peaks at about 25-29 bytes per sample for one CV_32F channel
+of an image and 70-73 for three (the planar signal, the gradient, \f$G_\theta\f$ and two levels of
 the min-max stack), whatever sigmaSpace; the fast mode adds about 15 per channel (box moments).
-A 16-megapixel CV_32FC1 image takes 384 MiB (fast: 613 MiB); tiles of 1024 take about 40 MiB.
+A 16-megapixel CV_32FC1 image takes 384 MiB (fast: 614 MiB); tiles of 1024 take about 67 MiB.
+These buffers are kept for later calls (from the third call on signals of one size, a call
+touches no fresh memory) while they hold at most OPENCV_TRILATERAL_BUFFERPOOL_LIMIT bytes, an environment
+variable read once (default 128 MiB; 0 keeps nothing).
 
 **OpenCL.** With cv::UMat for src and dst, a 2-D CV_8U, CV_16U or CV_32F image of 1 to 4
 channels is filtered by OpenCL kernels where cv::ocl::useOpenCL() is true (the exact and the
