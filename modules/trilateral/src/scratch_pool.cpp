@@ -58,15 +58,12 @@ public:
             }
             total *= sizes[i];
         }
+        uchar* data = data0 ? (uchar*)data0 : take(total);   // may throw: before the UMatData
         UMatData* u = new UMatData(this);
         u->size = total;
+        u->data = u->origdata = data;
         if (data0)
-        {
-            u->data = u->origdata = (uchar*)data0;
             u->flags |= UMatData::USER_ALLOCATED;
-            return u;
-        }
-        u->data = u->origdata = take(total);
         return u;
     }
 

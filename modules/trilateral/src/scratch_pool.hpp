@@ -18,10 +18,12 @@ namespace cv {
 namespace trilateral {
 namespace impl {
 
-/** The pool's allocator: a Mat created with it takes a free block of the pool that holds its data
-(the smallest one of at most twice the size; a new one otherwise) and gives the block back when
-its last reference goes. A block given back stays in the pool while the pool's free blocks then
-hold at most the limit, and is freed otherwise. The limit is OPENCV_TRILATERAL_BUFFERPOOL_LIMIT
+/** The pool's allocator: a Mat created with it takes the smallest free block of the pool that
+holds its data with at most an eighth to spare, and gives the block back when its last reference
+goes. Where no block fits, the free blocks are freed before a new one is allocated, so that the C
+library can reuse their memory (a call's peak stays about what it is without the pool). A block
+given back stays in the pool while the pool's free blocks then hold at most the limit, and is
+freed otherwise. The limit is OPENCV_TRILATERAL_BUFFERPOOL_LIMIT
 (bytes, read once; default 128 MiB, as OpenCV's OpenCL buffer pool; 0 keeps nothing). Thread-safe. */
 MatAllocator* scratchAllocator();
 
