@@ -7,6 +7,8 @@
 
 #include "test_precomp.hpp"
 
+#include <thread>
+
 namespace opencv_test { namespace {
 
 //! Restores the pool's limit when a test ends.
@@ -54,6 +56,35 @@ TEST(Trilateral_ScratchPool, keeps_buffers_between_calls_within_its_limit)
     trilateralFilter(a, reused, 3.0);
     EXPECT_LE(stages::scratchPoolHeldBytes(), a.total() * a.elemSize());
     EXPECT_EQ(cv::norm(reused, first, NORM_INF), 0.0);
+}
+
+TEST(Trilateral_ScratchPool, calls_from_several_threads_get_their_own_buffers)
+{
+    // Four threads filter four images of two sizes, each three times, through one pool: a block
+    // handed to two calls at once would mix their values.
+    LimitGuard guard;
+    stages::setScratchPoolLimit((size_t)64 << 20);
+    const int T = 4;
+    std::vector<Mat> src(T), expected(T), got(T);
+    for (int i = 0; i < T; i++)
+    {
+        src[i] = randomImage(i % 2 ? Size(90, 70) : Size(64, 96), CV_32FC3, 10 + i);
+        trilateralFilter(src[i], expected[i], 2.0);
+    }
+    std::vector<std::thread> threads;
+    std::vector<int> bad(T, 0);
+    for (int i = 0; i < T; i++)
+        threads.emplace_back([&, i] {
+            for (int r = 0; r < 3; r++)
+            {
+                trilateralFilter(src[i], got[i], 2.0);
+                bad[i] += cv::norm(got[i], expected[i], NORM_INF) != 0.0;
+            }
+        });
+    for (std::thread& t : threads)
+        t.join();
+    for (int i = 0; i < T; i++)
+        EXPECT_EQ(bad[i], 0) << "thread " << i;
 }
 
 TEST(Trilateral_ScratchPool, DISABLED_child_filters_an_image)
