@@ -351,7 +351,6 @@ inline void checkWritable(const std::string& path, const std::string& what = "ou
         std::remove(path.c_str());
 }
 
-//! Median wall-clock time of `repeat` runs of f, in milliseconds.
 //! Page faults (minor: no disk read) of the process so far; -1 where getrusage() is missing.
 inline long minorPageFaults()
 {
@@ -363,6 +362,7 @@ inline long minorPageFaults()
     return -1;
 }
 
+//! Median wall-clock time of `repeat` runs of f, in milliseconds.
 template<typename F>
 double medianTimeMs(F f, int repeat)
 {
