@@ -190,6 +190,86 @@ Mat correctBendSamples(const Mat& tent, const Mat& oneSided)
     return out;
 }
 
+/** For every cell and axis, the line of the samples on the straight side of a bend, at the cell, in
+the terms of the cell's base (see correctBendBase): value, side, value, side (side 0: none). */
+Mat bendTargets(const Mat& samples, const Mat& base, int reach, double floor, double edge)
+{
+    const int w = samples.cols, h = samples.rows;
+    Mat out(samples.size(), CV_32FC4, Scalar::all(0));
+    parallel_for_(Range(0, h), [&](const Range& rows) {
+        std::vector<Vec2d> prof;
+        std::vector<double> lowBase;
+        for (int i = rows.start; i < rows.end; i++)
+            for (int j = 0; j < w; j++)
+                for (int a = 0; a < 2; a++)
+                {
+                    const int n = a == 0 ? w : h, pos = a == 0 ? j : i;
+                    const int m = a == 0 ? h : w, cross = a == 0 ? i : j;
+                    const int k0 = std::max(0, pos - reach), k1 = std::min(n - 1, pos + reach);
+                    prof.clear();
+                    lowBase.clear();
+                    bool cut = false;
+                    for (int k = k0; k <= k1; k++)
+                    {
+                        // The line and its neighbours across, weighted 1, 2, 1: texture of the other
+                        // axis that the reduction aliased into the samples is damped alike in both.
+                        double pw = 0, ps = 0, pb = 0;
+                        for (int d = -1; d <= 1; d++)
+                        {
+                            const int q = cross + d;
+                            if (q < 0 || q >= m)
+                                continue;
+                            const double t = 2 - std::abs(d);
+                            pw += t;
+                            ps += t * (a == 0 ? samples.at<float>(q, k) : samples.at<float>(k, q));
+                            pb += t * (a == 0 ? base.at<float>(q, k) : base.at<float>(k, q));
+                        }
+                        if (!prof.empty() && std::abs(ps / pw - prof.back()[1]) > edge)
+                            cut = true;
+                        prof.push_back(Vec2d(1.0, ps / pw));
+                        lowBase.push_back(pb / pw);
+                    }
+                    float v;
+                    const int side = cut ? 0 : oneSidedValue(prof, k0 - pos, floor, v);
+                    if (side == 0)
+                        continue;
+                    // The samples hold texture that the filter removed from the base: shift their line
+                    // by their difference from the base at the far end of the straight side, and carry
+                    // it from the profile's base to the cell's own.
+                    const int far = (side < 0 ? k0 : k1) - k0;
+                    Vec4f& o = out.at<Vec4f>(i, j);
+                    o[2 * a] = (float)(v - (prof[far][1] - lowBase[far]) - lowBase[pos - k0] + base.at<float>(i, j));
+                    o[2 * a + 1] = (float)side;
+                }
+    });
+    return out;
+}
+
+/** The value at the cell `k` (position 0) of the least-squares line through the values at positions
+`side` * (j0 .. j1) of `value`, the positions inside 0 .. n - 1 only; false where fewer than two are. */
+template <typename F>
+bool lineAt(F value, int k, int side, int j0, int j1, int n, float& out)
+{
+    double c = 0, su = 0, suu = 0, sv = 0, suv = 0;
+    for (int j = j0; j <= j1; j++)
+    {
+        const int kk = k + side * j;
+        if (kk < 0 || kk >= n)
+            break;
+        const double u = side * j, v = value(kk);
+        c += 1;
+        su += u;
+        suu += u * u;
+        sv += v;
+        suv += u * v;
+    }
+    if (c < 2)
+        return false;
+    const double mu = su / c, mv = sv / c, var = suu / c - mu * mu;
+    out = (float)(mv - (var > 1e-12 ? (suv / c - mu * mv) / var : 0.0) * mu);
+    return true;
+}
+
 } // namespace
 
 void reduceRobust(const Mat& src, int factor, double range, ReducedLuminance& dst)
@@ -355,6 +435,39 @@ void reducedTrilateral(const Mat& lowLum, double sigma, double beta, double sigm
     filterDetailField(L, I, G, radius, valid, P.sigmaSpace, P.sigmaRange, P.windowRadius, out);
     Mat(src.size(), CV_32FC1, out.data).copyTo(base);
     planarToMat(G, src, gtheta);
+}
+
+Mat correctBendBase(const Mat& base, const Mat& samples, int reach, double floor, double gain, double edge)
+{
+    CV_Assert(base.type() == CV_32FC1 && samples.type() == CV_32FC1 && base.size() == samples.size() && reach >= 1);
+    const int w = base.cols, h = base.rows;
+    Mat out = base.clone();
+    const Mat target = bendTargets(samples, base, reach, floor, edge);
+    for (int a = 0; a < 2; a++)
+    {
+        // Lines along the axis: rows for x, columns for y. They are independent.
+        const int n = a == 0 ? w : h, lines = a == 0 ? h : w;
+        parallel_for_(Range(0, lines), [&](const Range& range) {
+            for (int l = range.start; l < range.end; l++)
+            {
+                auto B = [&](int k) -> float& { return a == 0 ? out.at<float>(l, k) : out.at<float>(k, l); };
+                // Cells straight on their lower side first, in increasing order, then those straight
+                // on their upper side, in decreasing order: each continues from cells already done.
+                for (int s = -1; s <= 1; s += 2)
+                    for (int t = 0; t < n; t++)
+                    {
+                        const int k = s < 0 ? t : n - 1 - t;
+                        const Vec4f& o = a == 0 ? target.at<Vec4f>(l, k) : target.at<Vec4f>(k, l);
+                        float cont;
+                        if ((int)o[2 * a + 1] != s || !lineAt(B, k, s, (reach + 1) / 2, reach, n, cont))
+                            continue;
+                        if (std::abs(B(k) - o[2 * a]) - std::abs(cont - o[2 * a]) > gain)
+                            B(k) = cont;
+                    }
+            }
+        });
+    }
+    return out;
 }
 
 Mat planeSlopes(const Mat& lowBase, const Mat& gtheta, const Mat& cellSlope, int factor)
@@ -1124,6 +1237,9 @@ int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta,
     reduceRobust(logLum, factor, sigmaRange, low);
     Mat lowBase, gtheta;
     reducedTrilateral(low.mean, sigma, beta, sigmaRange, lowBase, gtheta);
+    lowBase = correctBendBase(lowBase, low.mean, std::max(1, cvRound(kBendBaseReach * sigma)),
+                              kBendSampleFloor * sigmaRange * kBendSampleFloor * sigmaRange, kBendBaseGain * sigmaRange,
+                              kBendBaseEdge * sigmaRange);
     const Mat slopes = planeSlopes(lowBase, gtheta, low.slope, factor);
     reducedMs = msSince(t0);
 

@@ -47,6 +47,17 @@ constexpr double kBendSampleRatio = 100.0;
 //! ... plus this floor, in units of sigma_s (squared: a mean squared residual).
 constexpr double kBendSampleFloor = 0.0025;
 
+//! correctBendBase: the stencil of the samples' one-sided test, in units of sigma_c_theta (in samples),
+//! on each side of the cell.
+constexpr double kBendBaseReach = 2.0;
+//! correctBendBase: a cell's base is continued from one side only where that brings it closer to the
+//! samples' one-sided value by more than this, in units of sigma_s.
+constexpr double kBendBaseGain = 0.005;
+//! correctBendBase: a stencil whose neighbouring samples differ by more than this, in units of
+//! sigma_s, holds an edge (their range weight in the reduced filter is below 1.2%), not a bend the
+//! filter rounds; it is left alone.
+constexpr double kBendBaseEdge = 3.0;
+
 //! A minority's level is the tent-weighted mean of the pixels under the cell's tent within this
 //! many sigma_s of the minority's robust mean over the cell (reduceRobust).
 constexpr double kMinorityLevelRadius = 0.65;
@@ -99,6 +110,26 @@ sigma_s_theta >= kTextureGradientFactor g, R >= g with g the median norm of the 
 `gtheta` receives the smoothed gradient, interleaved as TrilateralFilter::getSmoothedGradient gives
 it (empty for a single sample). */
 void reducedTrilateral(const Mat& lowLum, double sigma, double beta, double sigmaRange, Mat& base, Mat& gtheta);
+
+/** The reduced-resolution base at bends of the illumination. The filter's regions are centred on
+the sample (the min-max test of Eq. 10 gives a radius), and over a centred window the tilts of the
+planes cancel, so where the smoothed gradient does not separate the two sides of a bend (a change
+of slope below sigma_s_theta, as at the ends of a gentle ramp) the base rounds the bend over the
+cells within the regions' reach: with regions of one cell, by a third of the samples' second
+difference at the bend. Per axis, each cell's samples within `reach` cells on either side (each
+the 1-2-1 mean of its line and the two next to it, which damps texture of the other axis that the
+reduction aliased into the samples) are tested as in reduceRobust (oneSidedValue: the line of one
+half, the cell included, fits kBendSampleRatio times better than the line of the whole, residuals
+per degree of freedom plus `floor`), unless neighbouring ones differ by more than `edge` (a step,
+which the filter's range weights cut). Where one side is straight, the cell's base becomes the
+least-squares line of the base over the far half of that side (from reach / 2 to reach cells away),
+continued to the cell, provided that brings it closer to the samples' line at the cell by more than
+`gain`. The samples' line is first shifted by the samples' difference from the base at the far end
+(the texture the filter removed). Cells are taken from the straight side towards the bend, so each
+continues from cells already corrected; the x-axis first, then the y-axis on the result. Away from
+bends no side is straight, or the continuation is the base's own value: the base is unchanged.
+`base` and `samples` are CV_32FC1 of one size. */
+Mat correctBendBase(const Mat& base, const Mat& samples, int reach, double floor, double gain, double edge);
 
 /** The tilt of every reduced-resolution plane, per axis, in log units per reduced sample: of the
 backward and forward differences of the filtered base, G_theta and 0, the one closest to the

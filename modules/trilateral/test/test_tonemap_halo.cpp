@@ -182,27 +182,10 @@ const double kContrasts[] = { 1.6094379, 4.0, 4.6051702 };   // ln 5, the defaul
 // to 0.22; the 24-px corner at 512 px was at 0.52 before the quadrant boxes of the upsampling).
 const double kCornerBound = 0.25;
 
-// The bar asked for is halo <= max(0.25 x bilateral, 0.005) on every ramp and ridge. It is met by
-// the ramps, ridges and valleys 24 px wide (0.05 to 0.12 of the bilateral base's bands), the
-// 5-decade ramp (0.07 to 0.16), the 96-px ramps and ridges of 3 decades (0.16 to 0.21), the 96-px
-// ramp of 2 decades (0.14 to 0.21 at ln 5, under 0.005 at 4 and ln 100), the ramp beside a step,
-// the 6-px ramps and the 6-px ridges (under 0.005). It is not met by the gentlest ramp (384 px:
-// 0.64 to 0.79). The bounds below are what the method holds with a margin, so that a change that
-// brings the old bands back fails; the README has the table this test prints.
-double allowedHalo(const std::string& name, double bilateral)
-{
-    static const struct
-    {
-        const char* scene;
-        double ratio;
-    } bounds[] = { { "ramp 24 px, 5 dec", 0.25 }, { "24 px + step", 0.15 }, { " 24 px", 0.25 }, { "ramp 6 px", 0.25 },
-                   { "ridge 6 px", 0.25 }, { "96 px, 2 dec", 0.3 }, { " 96 px", 0.3 }, { " 384 px", 0.95 },
-                   { " 1 px", 0.25 } };
-    for (const auto& b : bounds)
-        if (name.find(b.scene) != std::string::npos)
-            return std::max(b.ratio * bilateral, 0.005);
-    CV_Error(Error::StsInternal, "no halo bound for scene " + name);
-}
+// The bar asked for: halo <= max(0.25 x bilateral, 0.005) on every ramp, ridge and valley. Where the
+// halo is above the 0.005 floor the largest ratio is 0.20 (the 2-decade ramp 96 px wide at 512 px;
+// the 384-px ramp 0.19 at 1024 px); the README has the table this test prints.
+const double kHaloBound = 0.25;
 
 TEST(Trilateral_Tonemap_Halo, ramps_ridges_and_steps_against_the_bilateral_base)
 {
@@ -223,7 +206,7 @@ TEST(Trilateral_Tonemap_Halo, ramps_ridges_and_steps_against_the_bilateral_base)
                 if (s.step)
                     EXPECT_LE(ht, std::max(hb, 0.005)) << s.name << " " << size << " contrast " << contrast;
                 else
-                    EXPECT_LE(ht, allowedHalo(s.name, hb)) << s.name << " " << size << " contrast " << contrast;
+                    EXPECT_LE(ht, std::max(kHaloBound * hb, 0.005)) << s.name << " " << size << " contrast " << contrast;
             }
             const double rt = rmsError(s, tri), rb = rmsError(s, bil);
             row += format(" %.4f %.4f", rt, rb);
