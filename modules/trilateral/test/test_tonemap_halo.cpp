@@ -178,13 +178,13 @@ double rmsError(const Scene& s, const Mat& base)
 // The largest difference, 0.061, is at the last pixel of the 5-decade ramp 12 px wide (at 512).
 const double kAgreementRms = 0.01, kAgreementColumn = 0.09;
 const double kContrasts[] = { 1.6094379, 4.0, 4.6051702 };   // ln 5, the default, ln 100
-// The corner's halo bound against the bilateral base's: the bar of 0.25, met by every corner (0.10
-// to 0.22; the 24-px corner at 512 px was at 0.52 before the quadrant boxes of the upsampling).
+// The corner's halo bound against the bilateral base's: the bar of 0.25, met by every corner (0.06
+// to 0.14; the 24-px corner at 512 px was at 0.52 before the quadrant boxes of the upsampling).
 const double kCornerBound = 0.25;
 
 // The bar asked for: halo <= max(0.25 x bilateral, 0.005) on every ramp, ridge and valley. Where the
-// halo is above the 0.005 floor the largest ratio is 0.20 (the 2-decade ramp 96 px wide at 512 px;
-// the 384-px ramp 0.19 at 1024 px); the README has the table this test prints.
+// halo is above the 0.005 floor the largest ratio is 0.20 (the 384-px ramp at 1024 px; 0.64 to 0.79
+// before the base was continued across bends); the README has the table this test prints.
 const double kHaloBound = 0.25;
 
 TEST(Trilateral_Tonemap_Halo, ramps_ridges_and_steps_against_the_bilateral_base)

@@ -81,7 +81,17 @@ the inliers under the tent are also collapsed to a profile along each axis, a li
 the whole profile and to each half of it (the centre included), and where a half's line fits more
 than 100 times better (residuals per degree of freedom) and its value at the centre is closer than
 the tent mean to the line through the next two samples on that side, that value is the sample (an
-ENO choice: the stencil that does not cross the bend). The trilateral filter's result is brought back to full resolution through its own model:
+ENO choice: the stencil that does not cross the bend). The filter's regions (Eq. 10) are centred
+on the sample, and over a centred window the tilts of the planes cancel, so at a bend whose change
+of slope the smoothed gradient does not separate (the foot or top of a gentle ramp) the filtered
+base rounds the bend like a linear filter. So the same one-sided test is applied to the filtered
+samples along each axis (those within \f$2\,\sigma_{c\theta}\f$ on either side, the sample's line
+and the two beside it weighted 1, 2, 1, left
+alone where neighbouring samples differ by more than \f$3\,\sigma_s\f$, an edge): where one side
+is straight, the sample's base becomes the least-squares line of the base over the far half of that
+side, continued to it, if that is closer to the samples' line (less the texture the filter removed)
+by more than \f$0.005\,\sigma_s\f$; the cells are taken from the straight side towards the
+bend. The trilateral filter's result is brought back to full resolution through its own model:
 every reduced sample j contributes its tilted plane \f$P_j(x) = B_j + g_j\cdot(x - x_j)\f$,
 evaluated at the pixel x and weighted by a cubic B-spline of the distance (the 4 x 4 nearest
 samples), by the share of its cell's pixels within \f$\sigma_s\f$ of the median, and by
@@ -134,18 +144,18 @@ runs at full resolution.
 
 **Where this departs from §4.1.** The paper filters the log luminance at full resolution with
 the rules of §3.3. Here: the range scales are in decades as above; the filter runs on the reduced
-image, and the reduction (tent, inliers, one-sided samples at bends, minorities) and the
-upsampling (its tilts, minority samples and range scale) are this module's; the gradient range has
-the lower bounds above. On synthetic scenes (test_tonemap_halo.cpp prints the table) steps leave
-bands below 0.5% of the compressed contrast; ramps, ridges and valleys of 3 or 5 decades over 24 px
-leave 0.05 to 0.16 of the bands of a bilateral base at 1 MP and at 0.26 MP, 96-px ramps and ridges
-of 2 or 3 decades 0.14 to 0.21, 6-px ramps and ridges under 0.5%; but a very gentle ramp (3 decades
-over 55 samples) leaves 0.6 to 0.8 times them, where a
-full-resolution filter leaves none; and how well a ramp narrower than a few cells is followed
-depends on where it falls in the cells (one position of seven of a 5-decade ramp over 24 px at
-1 MP: 0.56 times). The half-box and quadrant tests near bends and the reference weight away from
-them are this module's as well. Corners of 3 decades leave 0.10 to 0.22 times the bilateral base's
-bands.
+image, and the reduction (tent, inliers, one-sided samples at bends, minorities), the one-sided
+continuation of the filtered base at bends and the upsampling (its tilts, minority samples and
+range scale) are this module's; the gradient range has the lower bounds above. On synthetic scenes
+with striped texture (test_tonemap_halo.cpp prints the table) steps leave bands below 0.5% of the
+compressed contrast; ramps, ridges and valleys from 6 to 384 px wide, of 2 to 5 decades, at most
+0.20 times the bands of a bilateral base at 1 MP and at 0.26 MP (or under 0.5%); corners of 3
+decades 0.06 to 0.14 times. How well a ramp narrower than a few cells is followed depends on where
+it falls in the cells (one position of seven of a 5-decade ramp over 24 px at 1 MP: 0.56 times).
+Under a texture of band-pass noise (scripts/halo_scenes.py) gentle ramps are rounded as by a
+linear filter, with bands up to 1.6 times the bilateral base's: the one-sided test does not see
+the bend through the noise left in the samples. The half-box and quadrant tests near bends and the
+reference weight away from them are this module's as well.
 
 **Input.** CV_32FC3 linear BGR as for the other cv::Tonemap classes; CV_32FC1 (luminance only)
 and CV_32FC4 (BGRA, alpha ignored) are accepted too. The output is CV_32FC3 in [0, 1] (three
