@@ -20,6 +20,8 @@ import sys
 
 import numpy as np
 
+from halo_scenes import base_layer, halo, reflectance
+
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -27,40 +29,7 @@ def scene(width, height, knots):
     x = np.arange(width, dtype=np.float64)
     profile = np.interp(x, [k[0] for k in knots], [k[1] for k in knots])
     illumination = np.tile(profile, (height, 1)).astype(np.float32)
-    half = max(2, round(4.0 * width / 1024))
-    stripes = np.where((np.arange(height) // half) % 2 == 1, -0.1, 0.1).astype(np.float32)
-    return illumination, np.tile(stripes[:, None], (1, width))
-
-
-def base_layer(tri, cv, illumination, reflectance, base_filter):
-    lin = np.power(10.0, illumination + reflectance).astype(np.float32)
-    t = tri.createTonemapTrilateral()
-    t.setBaseFilter(base_filter)
-    t.process(cv.merge([lin, lin, lin]))
-    return t.getBaseLayer()
-
-
-def halo(illumination, knots, base, contrast):
-    """The measure of test_tonemap_halo.cpp for a profile with two flat parts."""
-    width, height = base.shape[1], base.shape[0]
-    flat = np.sort(base.ravel())
-    b_lo = flat[int(round(0.01 * (flat.size - 1)))]
-    b_hi = flat[int(round(0.99 * (flat.size - 1)))]
-    k = min(1.0, contrast / (math.log(10.0) * (b_hi - b_lo)))
-    shown = k * (base - b_hi) + (illumination - base)
-    cm = shown[height // 4: height - height // 4].mean(axis=0, dtype=np.float64)
-    reach = round(200.0 * width / 1024)
-    x_lo = min(width - 1, int(math.floor(knots[0][0]))) + 1   # the low plateau: columns 0 .. x_lo - 1
-    x_hi = max(0, int(math.ceil(knots[-1][0])))              # the high one: x_hi .. width - 1
-    worst, levels = 0.0, []
-    for x0, x1 in ((0, x_lo), (x_hi, width)):
-        part = cm[x0:x1]
-        level = np.sort(part)[part.size // 2]
-        levels.append(level)
-        xs = np.arange(x0, x1)
-        near = ((x0 > 0) & (xs - x0 < reach)) | ((x1 < width) & (x1 - 1 - xs < reach))
-        worst = max(worst, float(np.max(np.abs(part[near] - level))))
-    return worst / abs(levels[1] - levels[0])
+    return illumination, reflectance("stripes", width, height)
 
 
 def main():
@@ -82,9 +51,9 @@ def main():
         ratios = []
         for shift in range(factor):
             knots = [(c + shift - w / 2, -decades / 2.0), (c + shift + w / 2, decades / 2.0)]
-            illumination, reflectance = scene(width, height, knots)
-            tri_halo = halo(illumination, knots, base_layer(tri, cv, illumination, reflectance, 0), math.log(5))
-            bil_halo = halo(illumination, knots, base_layer(tri, cv, illumination, reflectance, 1), math.log(5))
+            illumination, refl = scene(width, height, knots)
+            tri_halo = halo(illumination, knots, base_layer(tri, cv, illumination, refl, 0), math.log(5))
+            bil_halo = halo(illumination, knots, base_layer(tri, cv, illumination, refl, 1), math.log(5))
             ratios.append(tri_halo / max(bil_halo, 1e-12))
         print("  ramp %3d px, %d dec: %s   (largest %.2f)"
               % (ramp_width, decades, " ".join("%.2f" % r for r in ratios), max(ratios)))
