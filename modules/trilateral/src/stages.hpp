@@ -89,6 +89,13 @@ CV_EXPORTS size_t scratchPoolHeldBytes();
 CV_EXPORTS size_t scratchPoolLimit();
 CV_EXPORTS void setScratchPoolLimit(size_t bytes);
 
+/** The tone mapper's continuation of its reduced-resolution base across bends of the illumination
+(TonemapTrilateral; tonemap_base.hpp, correctBendBase) with the tone mapper's constants, for the
+reduced filter's sigma_c_theta `sigma` (in samples) and sigma_s `sigmaRange` (> 0): `base` (the
+filtered samples) and `samples`, CV_32FC1 of one size; dst the corrected base, CV_32FC1. */
+CV_EXPORTS void correctBendBase(InputArray base, InputArray samples, OutputArray dst, double sigma,
+                                double sigmaRange);
+
 }}} // namespace cv::trilateral::stages
 
 #endif

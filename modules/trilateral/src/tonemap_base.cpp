@@ -1216,6 +1216,13 @@ int reductionFactorFor(double sigmaSpace)
     return std::max(1, cvRound(std::min(sigmaSpace / kReducedSigma, (double)INT_MAX)));
 }
 
+Mat correctBendBase(const Mat& base, const Mat& samples, double sigma, double sigmaRange)
+{
+    return correctBendBase(base, samples, std::max(1, cvRound(kBendBaseReach * sigma)),
+                           kBendSampleFloor * sigmaRange * kBendSampleFloor * sigmaRange, kBendBaseGain * sigmaRange,
+                           kBendBaseEdge * sigmaRange);
+}
+
 int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta, double sigmaRange, int reduction,
                     double& reducedMs, double& upsampleMs)
 {
@@ -1237,9 +1244,7 @@ int trilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double beta,
     reduceRobust(logLum, factor, sigmaRange, low);
     Mat lowBase, gtheta;
     reducedTrilateral(low.mean, sigma, beta, sigmaRange, lowBase, gtheta);
-    lowBase = correctBendBase(lowBase, low.mean, std::max(1, cvRound(kBendBaseReach * sigma)),
-                              kBendSampleFloor * sigmaRange * kBendSampleFloor * sigmaRange, kBendBaseGain * sigmaRange,
-                              kBendBaseEdge * sigmaRange);
+    lowBase = correctBendBase(lowBase, low.mean, sigma, sigmaRange);
     const Mat slopes = planeSlopes(lowBase, gtheta, low.slope, factor);
     reducedMs = msSince(t0);
 
@@ -1271,3 +1276,19 @@ void bilateralBase(const Mat& logLum, Mat& base, double sigmaSpace, double sigma
 }
 
 }}} // namespace cv::trilateral::impl
+
+namespace cv {
+namespace trilateral {
+namespace stages {
+
+void correctBendBase(InputArray base, InputArray samples, OutputArray dst, double sigma, double sigmaRange)
+{
+    CV_CheckTypeEQ(base.type(), CV_32FC1, "base must be CV_32FC1");
+    CV_CheckTypeEQ(samples.type(), CV_32FC1, "samples must be CV_32FC1");
+    CV_CheckEQ(base.size(), samples.size(), "base and samples must have one size");
+    CV_CheckGT(sigma, 0.0, "sigma must be positive");
+    CV_CheckGT(sigmaRange, 0.0, "sigmaRange must be positive");
+    impl::correctBendBase(base.getMat(), samples.getMat(), sigma, sigmaRange).copyTo(dst);
+}
+
+}}} // namespace cv::trilateral::stages

@@ -130,6 +130,8 @@ continues from cells already corrected; the x-axis first, then the y-axis on the
 bends no side is straight, or the continuation is the base's own value: the base is unchanged.
 `base` and `samples` are CV_32FC1 of one size. */
 Mat correctBendBase(const Mat& base, const Mat& samples, int reach, double floor, double gain, double edge);
+//! correctBendBase with the tone mapper's constants, for sigma_c_theta `sigma` (in samples) and sigma_s `sigmaRange`.
+Mat correctBendBase(const Mat& base, const Mat& samples, double sigma, double sigmaRange);
 
 /** The tilt of every reduced-resolution plane, per axis, in log units per reduced sample: of the
 backward and forward differences of the filtered base, G_theta and 0, the one closest to the
